@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(hal VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HAL_BUILD_TESTS "Build the tests" ON)
+option(HAL_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+set(HAL_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
+    "The motion-capture corpus the corpus tests read (never copied into the repository)")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Debian packages only (see README.md).
+find_package(Boost 1.74 REQUIRED)          # Spirit X3, Fusion (header-only)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Every library is included by folder: #include "grammar/parser.hpp".
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(diagnostics)
+add_subdirectory(grammar)
+add_subdirectory(cli)
+
+if(HAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HAL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,80 @@
+// hal check FILE...: parse and check scripts, report every problem.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/io.hpp"
+#include "diagnostics/render.hpp"
+#include "grammar/checker.hpp"
+
+namespace hal::cli {
+namespace {
+
+struct CheckOptions {
+    std::vector<std::string> files;
+    std::string format = "text";
+};
+
+std::string plural(std::size_t n, const char* word) {
+    return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+}
+
+int run_check(const CheckOptions& options) {
+    bool json = options.format == "json";
+    bool io_failed = false;
+    std::size_t errors = 0, failed_files = 0;
+    if (json) std::cout << "{\"files\":[";
+    for (std::size_t i = 0; i < options.files.size(); ++i) {
+        const std::string& path = options.files[i];
+        std::string error;
+        std::optional<std::string> text = read_file(path, error);
+        if (!text) {
+            render_plain_error(std::cerr, error);
+            io_failed = true;
+            continue;
+        }
+        SourceFile file(path == "-" ? "<stdin>" : path, std::move(*text));
+        Diagnostics diagnostics;
+        parse_and_check(file, diagnostics);
+        std::vector<Diagnostic> sorted = diagnostics.sorted();
+        errors += sorted.size();
+        failed_files += !sorted.empty();
+        if (json) {
+            std::cout << (i ? "," : "") << "{\"file\":" << json_quote(file.path())
+                      << ",\"errors\":" << sorted.size() << ",\"diagnostics\":[";
+            for (std::size_t k = 0; k < sorted.size(); ++k) {
+                if (k) std::cout << ',';
+                render_json(std::cout, file, sorted[k]);
+            }
+            std::cout << "]}";
+        } else {
+            for (const Diagnostic& d : sorted) render_text(std::cerr, file, d);
+        }
+    }
+    if (json) std::cout << "]}\n";
+    else if (errors)
+        std::cerr << (options.files.size() == 1
+                          ? fmt::format("hal: {}\n", plural(errors, "error"))
+                          : fmt::format("hal: {} in {} of {} files\n", plural(errors, "error"),
+                                        failed_files, options.files.size()));
+    if (io_failed) return status_usage;
+    return errors ? status_diagnostics : status_ok;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, int& status) {
+    auto options = std::make_shared<CheckOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "check", "Check scripts: report every syntax and semantic problem, like a compiler");
+    sub->add_option("files", options->files, "Scripts to check ('-' reads standard input)")
+        ->required();
+    sub->add_option("--format", options->format, "Output: text (diagnostics on stderr) or json (on stdout)")
+        ->check(CLI::IsMember({"text", "json"}));
+    sub->footer("Exit status: 0 all valid, 1 diagnostics, 2 usage or I/O error.");
+    sub->callback([options, &status] { status = run_check(*options); });
+}
+
+}  // namespace hal::cli

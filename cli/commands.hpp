@@ -1,0 +1,20 @@
+// The subcommands of the `hal` executable. Each add_* registers one
+// subcommand (its options and --help) on the app; when the subcommand runs it
+// stores its exit status in `status`.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace hal::cli {
+
+// Exit statuses shared by every subcommand.
+enum Status : int {
+    status_ok = 0,
+    status_diagnostics = 1,  // the input has problems, reported as diagnostics
+    status_usage = 2,        // bad command line, or a file could not be read or written
+};
+
+void add_check_command(CLI::App& app, int& status);
+void add_fmt_command(CLI::App& app, int& status);
+
+}  // namespace hal::cli

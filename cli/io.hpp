@@ -1,0 +1,18 @@
+// File access for the commands: whole-file reads, and writes that never
+// leave a partial file behind (write a sibling temporary, then rename).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace hal::cli {
+
+// Reads `path` ("-" is standard input). On failure returns nullopt and sets
+// `error` to a short message naming the file.
+std::optional<std::string> read_file(const std::string& path, std::string& error);
+
+// Replaces `path` with `contents` atomically. Returns false and sets `error`
+// on failure, leaving `path` as it was.
+bool write_file_atomically(const std::string& path, const std::string& contents, std::string& error);
+
+}  // namespace hal::cli

@@ -1,0 +1,100 @@
+#include "diagnostics/render.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace hal {
+namespace {
+
+const char* severity_name(Severity s) { return s == Severity::error ? "error" : "warning"; }
+
+// The source line of `span`, then an underline: '^' under its first code
+// point, '~' under the rest of it on that line. Tabs in the source are
+// repeated in the underline so the two stay aligned.
+void render_excerpt(std::ostream& out, const SourceFile& file, Span span) {
+    LineColumn at = file.locate(span.begin);
+    std::string_view line = file.line_text(at.line);
+    std::string gutter = std::to_string(at.line);
+    std::string blank(gutter.size(), ' ');
+    out << ' ' << gutter << " | " << line << '\n';
+
+    std::string marks;
+    std::uint32_t column = 1;
+    std::size_t i = 0;
+    for (; i < line.size() && column < at.column; ++i) {
+        unsigned char c = static_cast<unsigned char>(line[i]);
+        if ((c & 0xC0) == 0x80) continue;
+        marks += c == '\t' ? '\t' : ' ';
+        ++column;
+    }
+    std::uint32_t line_begin = span.begin - static_cast<std::uint32_t>(i);
+    std::uint32_t line_end = line_begin + static_cast<std::uint32_t>(line.size());
+    std::uint32_t end = std::min(span.end, line_end);
+    std::uint32_t width = end > span.begin
+        ? count_code_points(line.substr(i, end - span.begin)) : 1;
+    marks += '^';
+    marks.append(width - 1, '~');
+    out << ' ' << blank << " | " << marks << '\n';
+}
+
+}  // namespace
+
+void render_text(std::ostream& out, const SourceFile& file, const Diagnostic& d) {
+    LineColumn at = file.locate(d.span.begin);
+    out << fmt::format("{}:{}:{}: {}[{}]: {}\n", file.path(), at.line, at.column,
+                       severity_name(d.severity), d.code, d.message);
+    render_excerpt(out, file, d.span);
+    for (const Note& note : d.notes) {
+        if (note.span) {
+            LineColumn n = file.locate(note.span->begin);
+            out << fmt::format("{}:{}:{}: note: {}\n", file.path(), n.line, n.column, note.message);
+            render_excerpt(out, file, *note.span);
+        } else {
+            out << "note: " << note.message << '\n';
+        }
+    }
+}
+
+std::string json_quote(std::string_view text) {
+    std::string out = "\"";
+    for (unsigned char c : text) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (c < 0x20) out += fmt::format("\\u{:04x}", c);
+                else out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d) {
+    LineColumn at = file.locate(d.span.begin);
+    LineColumn end = file.locate(d.span.end);
+    out << fmt::format(
+        "{{\"file\":{},\"line\":{},\"column\":{},\"end_line\":{},\"end_column\":{},"
+        "\"severity\":\"{}\",\"code\":\"{}\",\"message\":{},\"notes\":[",
+        json_quote(file.path()), at.line, at.column, end.line, end.column,
+        severity_name(d.severity), d.code, json_quote(d.message));
+    for (std::size_t i = 0; i < d.notes.size(); ++i) {
+        const Note& note = d.notes[i];
+        out << (i ? "," : "") << "{\"message\":" << json_quote(note.message);
+        if (note.span) {
+            LineColumn n = file.locate(note.span->begin);
+            out << fmt::format(",\"line\":{},\"column\":{}", n.line, n.column);
+        }
+        out << '}';
+    }
+    out << "]}";
+}
+
+void render_plain_error(std::ostream& out, const std::string& message) {
+    out << "hal: error: " << message << '\n';
+}
+
+}  // namespace hal

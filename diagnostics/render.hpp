@@ -1,0 +1,31 @@
+// Renders diagnostics for people (compiler style, with the source line and an
+// underline) and for tools (JSON). The only place that formats a diagnostic.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "diagnostics/diagnostic.hpp"
+#include "diagnostics/source_file.hpp"
+
+namespace hal {
+
+// file:line:col: error[CODE]: message
+//    N | source line
+//      |     ^~~~
+//   note: ...
+void render_text(std::ostream& out, const SourceFile& file, const Diagnostic& d);
+
+// One JSON object (no trailing newline): {"file":..,"line":..,"column":..,
+// "end_line":..,"end_column":..,"severity":..,"code":..,"message":..,"notes":[..]}
+void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d);
+
+// A problem that belongs to no source position (unreadable file, bad usage):
+// "hal: error: message" on one line.
+void render_plain_error(std::ostream& out, const std::string& message);
+
+// JSON string literal with the required escapes.
+std::string json_quote(std::string_view text);
+
+}  // namespace hal

@@ -1,0 +1,43 @@
+#include "diagnostics/source_file.hpp"
+
+#include <algorithm>
+
+namespace hal {
+
+SourceFile::SourceFile(std::string path, std::string text)
+    : path_(std::move(path)), text_(std::move(text)) {
+    line_starts_.push_back(0);
+    for (std::uint32_t i = 0; i < text_.size(); ++i)
+        if (text_[i] == '\n') line_starts_.push_back(i + 1);
+}
+
+std::uint32_t SourceFile::offset_of(std::string_view piece) const {
+    return static_cast<std::uint32_t>(piece.data() - text_.data());
+}
+
+LineColumn SourceFile::locate(std::uint32_t offset) const {
+    offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
+    auto next = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+    auto index = static_cast<std::uint32_t>(next - line_starts_.begin()) - 1;
+    std::string_view before(text_.data() + line_starts_[index], offset - line_starts_[index]);
+    return {index + 1, count_code_points(before) + 1};
+}
+
+std::string_view SourceFile::line_text(std::uint32_t line) const {
+    if (line == 0 || line > line_starts_.size()) return {};
+    std::uint32_t begin = line_starts_[line - 1];
+    std::uint32_t end = line < line_starts_.size() ? line_starts_[line] - 1
+                                                   : static_cast<std::uint32_t>(text_.size());
+    std::string_view result(text_.data() + begin, end - begin);
+    if (!result.empty() && result.back() == '\r') result.remove_suffix(1);
+    return result;
+}
+
+std::uint32_t count_code_points(std::string_view bytes) {
+    std::uint32_t count = 0;
+    for (unsigned char c : bytes)
+        if ((c & 0xC0) != 0x80) ++count;
+    return count;
+}
+
+}  // namespace hal

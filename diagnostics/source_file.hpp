@@ -1,0 +1,43 @@
+// A source text held in memory with its line table: maps byte offsets to
+// 1-based line and column (columns count UTF-8 code points, tabs count one).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hal {
+
+struct LineColumn {
+    std::uint32_t line = 1;    // 1-based
+    std::uint32_t column = 1;  // 1-based, in code points
+};
+
+class SourceFile {
+public:
+    SourceFile(std::string path, std::string text);
+
+    const std::string& path() const { return path_; }
+    std::string_view text() const { return text_; }
+
+    // Byte offset of a view that points into text(). Contract: `piece` is a
+    // sub-view of text() (or an empty view at its end).
+    std::uint32_t offset_of(std::string_view piece) const;
+
+    LineColumn locate(std::uint32_t offset) const;
+    // The text of 1-based line `line`, without its line break.
+    std::string_view line_text(std::uint32_t line) const;
+    std::uint32_t line_count() const { return static_cast<std::uint32_t>(line_starts_.size()); }
+
+private:
+    std::string path_;
+    std::string text_;
+    std::vector<std::uint32_t> line_starts_;
+};
+
+// Counts the code points in `bytes` (bytes that are not UTF-8 continuation
+// bytes); any byte string is accepted.
+std::uint32_t count_code_points(std::string_view bytes);
+
+}  // namespace hal

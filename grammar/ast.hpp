@@ -1,0 +1,136 @@
+// The syntax tree of a .hal file, as written (the parser's output).
+//
+// Every token is an ast::Text: a view into the SourceFile's text, so its
+// position *is* its span (SourceFile::offset_of). Contract: a Script never
+// outlives the SourceFile it was parsed from. Numbers stay text here; the
+// checker gives them values (see checked.hpp).
+#pragma once
+
+#include <boost/spirit/home/x3/support/ast/variant.hpp>
+
+#include <optional>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace hal::ast {
+
+namespace x3 = boost::spirit::x3;
+
+using Text = std::string_view;
+
+// A number as written (sign included, if any) and its unit suffix, written
+// with no space between them: "12f", "+3.2", "-0.5deg". `unit` is empty when
+// there is none.
+struct Quantity {
+    Text number;
+    Text unit;
+};
+
+// KINETEME DURATION DISPLACEMENT, e.g. "G 14f +3.2". The kineteme is any
+// word here; the checker says whether it is B, G, R or Y.
+struct Atom {
+    Text kineteme;
+    Quantity duration;
+    Quantity displacement;
+};
+
+// joint.channel; `joint` may be a quoted string (quotes included).
+struct TrackName {
+    Text joint;
+    Text channel;
+};
+
+struct ConstantBody {  // "= 1.5"
+    Quantity value;
+};
+struct WordBody {  // ": RYBG"
+    Text word;
+};
+struct AtomsBody {  // "-12.0 | G 14f +3.2 R 31f -21.5"
+    Quantity initial;
+    std::vector<Atom> atoms;
+};
+struct TrackBody : x3::variant<ConstantBody, WordBody, AtomsBody> {
+    using base_type::base_type;
+    using base_type::operator=;
+};
+
+// Each line-level node keeps the comment that ends its line ("# ...",
+// '#' included; empty when there is none).
+struct TrackLine {
+    TrackName name;
+    TrackBody body;
+    Text comment;
+};
+
+// "| atoms..." continuing the track above it; or a line holding only a
+// comment between continuation lines (atoms empty, comment set).
+struct Continuation {
+    std::vector<Atom> atoms;
+    Text bar;  // the '|'; empty for a comment-only line
+    Text comment;
+};
+
+struct Track {
+    TrackLine head;
+    std::vector<Continuation> continuations;
+};
+
+struct VersionLine {  // "hal 1"
+    Text keyword;
+    Quantity version;
+    Text comment;
+};
+struct RateLine {  // "rate 120"
+    Text keyword;
+    Quantity rate;
+    Text comment;
+};
+struct SkeletonLine {  // skeleton "path/to.bvh"
+    Text keyword;
+    Text path;  // string literal, quotes included
+    Text comment;
+};
+struct MetaLine {  // meta subject "16"
+    Text keyword;
+    Text key;
+    Text value;  // string literal, quotes included
+    Text comment;
+};
+struct CommentLine {
+    Text comment;
+};
+struct BlankLine {};
+
+struct ActionLine {  // "action walk"
+    Text keyword;
+    Text name;
+    Text comment;
+};
+struct EndLine {
+    Text keyword;
+    Text comment;
+};
+
+using ActionItem = std::variant<Track, CommentLine, BlankLine>;
+
+struct Action {
+    ActionLine open;
+    std::vector<ActionItem> items;
+    std::optional<EndLine> end;  // absent only in a file that failed to parse
+};
+
+using Item = std::variant<VersionLine, RateLine, SkeletonLine, MetaLine, CommentLine, BlankLine, Action>;
+
+struct Script {
+    std::vector<Item> items;
+};
+
+// The atoms of a track in order: its head line's, then its continuations'.
+std::vector<const Atom*> atoms_of(const Track& track);
+
+// The decoded contents of a string literal (quotes removed, \" and \\ undone).
+std::string unquote(Text literal);
+
+}  // namespace hal::ast

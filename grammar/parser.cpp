@@ -1,0 +1,231 @@
+#include "grammar/parser.hpp"
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "grammar/statement.hpp"
+
+namespace hal {
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+const char* skip_blanks(const char* p, const char* end) {
+    while (p < end && is_blank(*p)) ++p;
+    return p;
+}
+
+// The token starting at `p`: up to the next blank, at most 24 bytes.
+std::string_view token_at(const char* p, const char* end) {
+    const char* q = p;
+    while (q < end && !is_blank(*q) && q - p < 24) ++q;
+    return {p, static_cast<std::size_t>(q - p)};
+}
+
+// How a token is quoted in a message: printable, control bytes as '?'.
+std::string shown(std::string_view token) {
+    std::string out;
+    for (char c : token) out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '?' : c;
+    return out;
+}
+
+class Driver {
+public:
+    Driver(const SourceFile& file, Diagnostics& diagnostics)
+        : file_(file), diagnostics_(diagnostics) {}
+
+    ast::Script run() {
+        std::string_view text = file_.text();
+        const char* p = text.data();
+        const char* end = p + text.size();
+        while (p < end || p == text.data()) {
+            const char* eol = static_cast<const char*>(std::memchr(p, '\n', end - p));
+            const char* line_end = eol ? eol : end;
+            const char* content_end = line_end;
+            while (content_end > p && (content_end[-1] == '\r' || is_blank(content_end[-1])))
+                --content_end;
+            line(p, content_end);
+            if (!eol) break;
+            p = eol + 1;
+        }
+        close_open_action();
+        return std::move(script_);
+    }
+
+private:
+    Span span(const char* begin, const char* end) const {
+        auto b = static_cast<std::uint32_t>(begin - file_.text().data());
+        return {b, b + static_cast<std::uint32_t>(end - begin)};
+    }
+
+    void syntax_error(const char* where, const char* end, const std::string& expected) {
+        std::string_view found = token_at(where, end);
+        std::string message = found.empty()
+            ? fmt::format("expected {}, found end of line", expected)
+            : fmt::format("expected {}, found '{}'", expected, shown(found));
+        diagnostics_.error("E001", span(where, where + found.size()), std::move(message));
+    }
+
+    // After a statement: nothing, or a comment. Returns false (and reports)
+    // when something else is left.
+    bool finish(const char* p, const char* end, ast::Text& comment, const char* expected) {
+        p = skip_blanks(p, end);
+        if (p < end && *p == '#') {
+            comment = ast::Text(p, static_cast<std::size_t>(end - p));
+            return true;
+        }
+        if (p == end) return true;
+        syntax_error(p, end, expected);
+        return false;
+    }
+
+    ast::Action* open_action() {
+        if (!in_action_) return nullptr;
+        return &std::get<ast::Action>(script_.items.back());
+    }
+
+    void close_open_action() {
+        if (ast::Action* action = open_action()) {
+            const ast::Text& kw = action->open.keyword;
+            diagnostics_.error("E016", span(kw.data(), kw.data() + kw.size()),
+                               fmt::format("action '{}' has no 'end'", action->open.name))
+                .notes.push_back({"every action ends with a line holding 'end'", std::nullopt});
+        }
+        in_action_ = false;
+    }
+
+    template <class Line, class Parse>
+    void header(const char* p, const char* end, Parse parse) {
+        std::string_view keyword = token_at(p, end);
+        if (in_action_ || seen_action_) {
+            diagnostics_.error("E014", span(p, p + keyword.size()),
+                               fmt::format("'{}' belongs in the header, before the first action",
+                                           keyword));
+            return;
+        }
+        Line line;
+        if (auto error = parse(p, end, line)) return syntax_error(error->where, end, error->expected);
+        if (finish(p, end, line.comment, "end of line")) script_.items.emplace_back(std::move(line));
+    }
+
+    void line(const char* begin, const char* end) {
+        const char* p = skip_blanks(begin, end);
+        if (p == end) return add_blank();
+        if (*p == '#') return add_comment(ast::CommentLine{ast::Text(p, end - p)});
+        std::string_view first = token_at(p, end);
+        if (first == "hal") return header<ast::VersionLine>(p, end, grammar::parse_version);
+        if (first == "rate") return header<ast::RateLine>(p, end, grammar::parse_rate);
+        if (first == "skeleton") return header<ast::SkeletonLine>(p, end, grammar::parse_skeleton);
+        if (first == "meta") return header<ast::MetaLine>(p, end, grammar::parse_meta);
+        if (first == "action") return action_line(p, end);
+        if (first == "end" || first.substr(0, 4) == "end#") return end_line(p, end);
+        if (*p == '|') return continuation_line(p, end);
+        track_line(p, end);
+    }
+
+    void add_blank() {
+        if (ast::Action* action = open_action()) action->items.emplace_back(ast::BlankLine{});
+        else script_.items.emplace_back(ast::BlankLine{});
+    }
+
+    void add_comment(ast::CommentLine comment) {
+        if (ast::Action* action = open_action()) action->items.emplace_back(comment);
+        else script_.items.emplace_back(comment);
+    }
+
+    void action_line(const char* p, const char* end) {
+        ast::ActionLine line;
+        if (auto error = grammar::parse_action(p, end, line))
+            return syntax_error(error->where, end, error->expected);
+        if (!finish(p, end, line.comment, "end of line")) return;
+        close_open_action();
+        script_.items.emplace_back(ast::Action{line, {}, std::nullopt});
+        in_action_ = seen_action_ = true;
+    }
+
+    void end_line(const char* p, const char* end) {
+        ast::EndLine line{ast::Text(p, 3), {}};
+        if (!finish(p + 3, end, line.comment, "end of line")) return;
+        ast::Action* action = open_action();
+        if (!action) {
+            diagnostics_.error("E017", span(p, p + 3), "'end' without an open action");
+            return;
+        }
+        action->end = line;
+        in_action_ = false;
+    }
+
+    void track_line(const char* p, const char* end) {
+        ast::Action* action = open_action();
+        if (!action) {
+            diagnostics_.error("E015", span(p, p + token_at(p, end).size()),
+                               "track outside an action")
+                .notes.push_back({"tracks go between 'action NAME' and 'end'", std::nullopt});
+            return;
+        }
+        ast::TrackLine line;
+        if (auto error = grammar::parse_track(p, end, line))
+            return syntax_error(error->where, end, error->expected);
+        bool atoms = boost::get<ast::AtomsBody>(&line.body.get()) != nullptr;
+        if (!finish(p, end, line.comment, atoms ? "an atom (e.g. G 14f +3.2)" : "end of line"))
+            return;
+        action->items.emplace_back(ast::Track{line, {}});
+    }
+
+    // A '|' line extends the quantitative track right above it; comment lines
+    // between the two become part of the track.
+    void continuation_line(const char* p, const char* end) {
+        ast::Track* track = track_above();
+        if (!track) {
+            diagnostics_.error("E020", span(p, p + 1),
+                               "continuation line without a track to continue")
+                .notes.push_back({"a line starting with '|' continues the atoms of the "
+                                  "quantitative track on the line above it",
+                                  std::nullopt});
+            return;
+        }
+        ast::Continuation line;
+        line.bar = ast::Text(p, 1);
+        const char* q = p + 1;
+        if (auto error = grammar::parse_atoms(q, end, line.atoms))
+            return syntax_error(error->where, end, error->expected);
+        if (!finish(q, end, line.comment, "an atom (e.g. G 14f +3.2)")) return;
+        ast::Action* action = open_action();
+        std::size_t track_index = action->items.size() - 1;
+        while (!std::holds_alternative<ast::Track>(action->items[track_index])) --track_index;
+        for (std::size_t i = track_index + 1; i < action->items.size(); ++i)
+            track->continuations.push_back(
+                {{}, {}, std::get<ast::CommentLine>(action->items[i]).comment});
+        action->items.resize(track_index + 1);
+        track->continuations.push_back(std::move(line));
+    }
+
+    // The quantitative track a continuation line would extend: the last item
+    // of the open action, past any comment lines (a blank line ends a track).
+    ast::Track* track_above() {
+        ast::Action* action = open_action();
+        if (!action) return nullptr;
+        for (auto it = action->items.rbegin(); it != action->items.rend(); ++it) {
+            if (std::holds_alternative<ast::CommentLine>(*it)) continue;
+            auto* track = std::get_if<ast::Track>(&*it);
+            if (track && boost::get<ast::AtomsBody>(&track->head.body.get())) return track;
+            return nullptr;
+        }
+        return nullptr;
+    }
+
+    const SourceFile& file_;
+    Diagnostics& diagnostics_;
+    ast::Script script_;
+    bool in_action_ = false;
+    bool seen_action_ = false;
+};
+
+}  // namespace
+
+ast::Script parse(const SourceFile& file, Diagnostics& diagnostics) {
+    return Driver(file, diagnostics).run();
+}
+
+}  // namespace hal
