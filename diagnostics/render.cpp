@@ -19,22 +19,17 @@ void render_excerpt(std::ostream& out, const SourceFile& file, Span span) {
     std::string blank(gutter.size(), ' ');
     out << ' ' << gutter << " | " << line << '\n';
 
+    std::uint32_t line_begin = file.line_offset(at.line);
+    std::size_t before = std::min<std::size_t>(span.begin - line_begin, line.size());
     std::string marks;
-    std::uint32_t column = 1;
-    std::size_t i = 0;
-    for (; i < line.size() && column < at.column; ++i) {
+    for (std::size_t i = 0; i < before; ++i) {
         unsigned char c = static_cast<unsigned char>(line[i]);
-        if ((c & 0xC0) == 0x80) continue;
-        marks += c == '\t' ? '\t' : ' ';
-        ++column;
+        if ((c & 0xC0) != 0x80) marks += c == '\t' ? '\t' : ' ';
     }
-    std::uint32_t line_begin = span.begin - static_cast<std::uint32_t>(i);
-    std::uint32_t line_end = line_begin + static_cast<std::uint32_t>(line.size());
-    std::uint32_t end = std::min(span.end, line_end);
-    std::uint32_t width = end > span.begin
-        ? count_code_points(line.substr(i, end - span.begin)) : 1;
+    std::size_t end = std::min<std::size_t>(span.end - line_begin, line.size());
+    std::uint32_t width = end > before ? count_code_points(line.substr(before, end - before)) : 0;
     marks += '^';
-    marks.append(width - 1, '~');
+    if (width > 1) marks.append(width - 1, '~');
     out << ' ' << blank << " | " << marks << '\n';
 }
 

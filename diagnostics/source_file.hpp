@@ -26,6 +26,8 @@ public:
     std::uint32_t offset_of(std::string_view piece) const;
 
     LineColumn locate(std::uint32_t offset) const;
+    // Byte offset where 1-based line `line` starts.
+    std::uint32_t line_offset(std::uint32_t line) const { return line_starts_.at(line - 1); }
     // The text of 1-based line `line`, without its line break.
     std::string_view line_text(std::uint32_t line) const;
     std::uint32_t line_count() const { return static_cast<std::uint32_t>(line_starts_.size()); }

@@ -119,12 +119,14 @@ struct Action {
     ActionLine open;
     std::vector<ActionItem> items;
     std::optional<EndLine> end;  // absent only in a file that failed to parse
+    int unparsed_lines = 0;      // lines inside it that had syntax errors
 };
 
 using Item = std::variant<VersionLine, RateLine, SkeletonLine, MetaLine, CommentLine, BlankLine, Action>;
 
 struct Script {
     std::vector<Item> items;
+    std::vector<Text> unparsed_headers;  // keywords of header lines with syntax errors
 };
 
 // The atoms of a track in order: its head line's, then its continuations'.

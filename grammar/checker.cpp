@@ -43,6 +43,10 @@ public:
             if (!std::holds_alternative<ast::CommentLine>(item) && !std::holds_alternative<ast::BlankLine>(item))
                 first_statement = false;
         }
+        for (ast::Text keyword : script.unparsed_headers) {
+            version_seen_ |= keyword == "hal";
+            rate_seen_ |= keyword == "rate";
+        }
         if (!version_seen_)
             diag_.error("E010", {0, 0}, "missing 'hal 1' line: a script starts with its notation version");
         if (!rate_seen_)
@@ -69,6 +73,9 @@ private:
             case NumberStatus::ok: return true;
             case NumberStatus::nan: diag_.error("E060", span(q.number), "not a number"); break;
             case NumberStatus::infinite: diag_.error("E061", span(q.number), "infinite value"); break;
+            case NumberStatus::underflow:
+                diag_.error("E062", span(q.number), "number out of range: too close to zero to represent");
+                break;
             case NumberStatus::out_of_range:
                 diag_.error("E062", span(q.number),
                             "number out of range: magnitudes go up to 1e9");
@@ -150,8 +157,7 @@ private:
                 .notes.push_back({"first defined here", it->second});
         checked::Action result{std::string(a.open.name), {}};
         std::unordered_map<std::string, Span> names;
-        const ast::Track* timed_first = nullptr;
-        double timed_frames = 0;
+        std::vector<std::pair<const ast::Track*, double>> timed;  // valid quantitative tracks
         bool any_track = false;
         for (const ast::ActionItem& item : a.items) {
             auto* t = std::get_if<ast::Track>(&item);
@@ -164,23 +170,34 @@ private:
             if (!unique)
                 diag_.error("E030", span(t->head.name), fmt::format("duplicate track '{}'", key))
                     .notes.push_back({"first defined here", seen->second});
-            if (ok && track.form == checked::TrackForm::quantitative && out_.rate > 0) {
-                double frames = track.total_frames();
-                if (!timed_first) {
-                    timed_first = t;
-                    timed_frames = frames;
-                } else if (std::fabs(frames - timed_frames) > duration_tolerance) {
-                    diag_.error("E031", span(t->head.name),
-                                fmt::format("track lasts {:g} frames, but the action's first track lasts {:g}",
-                                            frames, timed_frames))
-                        .notes.push_back({"the action's first track is here", span(timed_first->head.name)});
-                }
-            }
+            if (ok && track.form == checked::TrackForm::quantitative && out_.rate > 0)
+                timed.emplace_back(t, track.total_frames());
             if (ok) result.tracks.push_back(std::move(track));
         }
-        if (!any_track)
+        durations_agree(timed);
+        if (!any_track && a.unparsed_lines == 0)
             diag_.error("E019", span(a.open.name), fmt::format("action '{}' has no tracks", a.open.name));
         out_.actions.push_back(std::move(result));
+    }
+
+    // The tracks of an action last alike. The reference is the total most of
+    // them share (the earliest on a tie), so one wrong track is the one blamed.
+    void durations_agree(const std::vector<std::pair<const ast::Track*, double>>& timed) {
+        auto same = [](double a, double b) { return std::fabs(a - b) <= duration_tolerance; };
+        std::size_t reference = 0, best = 0;
+        for (std::size_t i = 0; i < timed.size(); ++i) {
+            std::size_t n = 0;
+            for (const auto& other : timed) n += same(timed[i].second, other.second);
+            if (n > best) best = n, reference = i;
+        }
+        for (const auto& [track, frames] : timed) {
+            if (same(frames, timed[reference].second)) continue;
+            const ast::TrackName& other = timed[reference].first->head.name;
+            diag_.error("E031", span(track->head.name),
+                        fmt::format("track lasts {:g} frames, but {}.{} lasts {:g}", frames, other.joint,
+                                    other.channel, timed[reference].second))
+                .notes.push_back({"all tracks of an action last alike", span(other)});
+        }
     }
 
     // Checks one track and fills `out`; returns false when it has an error.
@@ -215,7 +232,7 @@ private:
             std::optional<Kineteme> previous_kineteme;
             for (const ast::Atom* atom : atoms) {
                 std::optional<Kineteme> k = kineteme(atom->kineteme);
-                if (k && previous_kineteme) transition(*previous_kineteme, *k, previous->kineteme, atom->kineteme);
+                if (k && previous_kineteme) transition(*previous_kineteme, *k, previous->kineteme, atom->kineteme, false);
                 checked::Atom result{k.value_or(Kineteme::B), 0, 0};
                 duration(atom->duration, result.frames);
                 displacement(atom->displacement, k, kind, result.displacement);
@@ -242,20 +259,27 @@ private:
         for (std::size_t i = 0; i < text.size(); ++i) {
             ast::Text letter = text.substr(i, 1);
             std::optional<Kineteme> k = kineteme(letter);
-            if (k && previous) transition(*previous, *k, text.substr(i - 1, 1), letter);
+            if (k && previous) transition(*previous, *k, text.substr(i - 1, 1), letter, true);
             if (k) out.push_back(*k);
             previous = k;
         }
     }
 
-    void transition(Kineteme a, Kineteme b, ast::Text at_a, ast::Text at_b) {
+    void transition(Kineteme a, Kineteme b, ast::Text at_a, ast::Text at_b, bool in_word) {
         Span where = span(at_b);
         switch (classify(a, b)) {
             case Transition::allowed: return;
             case Transition::repeated:
-                diag_.error("E043", where, fmt::format("repeated kineteme {}: adjacent atoms must differ", to_char(b)))
-                    .notes.push_back({fmt::format("merge the two into one {} atom, adding their durations "
-                                                  "and displacements", to_char(b)), std::nullopt});
+                if (in_word)
+                    diag_.error("E043", where,
+                                fmt::format("repeated kineteme {}: adjacent letters must differ", to_char(b)))
+                        .notes.push_back({fmt::format("write {} once: one state is one atom", to_char(b)),
+                                          std::nullopt});
+                else
+                    diag_.error("E043", where,
+                                fmt::format("repeated kineteme {}: adjacent atoms must differ", to_char(b)))
+                        .notes.push_back({fmt::format("merge the two into one {} atom, adding their durations "
+                                                      "and displacements", to_char(b)), std::nullopt});
                 return;
             case Transition::against_acceleration: {
                 bool rising = velocity_sign(a) > 0;
@@ -274,7 +298,8 @@ private:
                 diag_.error("E042", where,
                             fmt::format("forbidden transition {}: velocity and acceleration cannot change "
                                         "sign at the same instant", arrow(a, b)))
-                    .notes.push_back({fmt::format("put a {} atom between them: {}\u2192{}\u2192{}",
+                    .notes.push_back({fmt::format("put {} {} between them: {}\u2192{}\u2192{}",
+                                                  bridge(a, b) == Kineteme::R ? "an" : "a",
                                                   to_char(bridge(a, b)), to_char(a), to_char(bridge(a, b)),
                                                   to_char(b)),
                                       span(at_a)});

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace hal {
 
@@ -14,7 +16,14 @@ Number read_number(std::string_view text) {
         text.remove_prefix(1);
     }
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), n.value);
-    if (error == std::errc::result_out_of_range || end != text.data() + text.size()) {
+    if (error == std::errc::result_out_of_range) {
+        // from_chars leaves no value: tell a too-small number from a too-large one
+        std::string copy(text);
+        n.status = std::fabs(std::strtod(copy.c_str(), nullptr)) < 1 ? NumberStatus::underflow
+                                                                    : NumberStatus::out_of_range;
+        return n;
+    }
+    if (end != text.data() + text.size()) {
         n.status = NumberStatus::out_of_range;
         return n;
     }

@@ -9,7 +9,7 @@ namespace hal {
 // Largest magnitude a value, displacement or duration may have.
 inline constexpr double max_magnitude = 1e9;
 
-enum class NumberStatus { ok, nan, infinite, out_of_range };
+enum class NumberStatus { ok, nan, infinite, out_of_range, underflow };
 
 struct Number {
     double value = 0;

@@ -16,10 +16,13 @@ const char* skip_blanks(const char* p, const char* end) {
     return p;
 }
 
-// The token starting at `p`: up to the next blank, at most 24 bytes.
+// The token starting at `p`: up to the next blank, at most 24 bytes, never
+// ending inside a UTF-8 sequence.
 std::string_view token_at(const char* p, const char* end) {
     const char* q = p;
     while (q < end && !is_blank(*q) && q - p < 24) ++q;
+    if (q < end && !is_blank(*q))
+        while (q > p && (static_cast<unsigned char>(*q) & 0xC0) == 0x80) --q;
     return {p, static_cast<std::size_t>(q - p)};
 }
 
@@ -59,7 +62,10 @@ private:
         return {b, b + static_cast<std::uint32_t>(end - begin)};
     }
 
+    // Reports what was expected at `where` (after any blanks: X3 reports an
+    // expectation failure before skipping them) and what stands there.
     void syntax_error(const char* where, const char* end, const std::string& expected) {
+        where = skip_blanks(where, end);
         std::string_view found = token_at(where, end);
         std::string message = found.empty()
             ? fmt::format("expected {}, found end of line", expected)
@@ -105,14 +111,22 @@ private:
             return;
         }
         Line line;
-        if (auto error = parse(p, end, line)) return syntax_error(error->where, end, error->expected);
-        if (finish(p, end, line.comment, "end of line")) script_.items.emplace_back(std::move(line));
+        auto error = parse(p, end, line);
+        if (error) syntax_error(error->where, end, error->expected);
+        if (error || !finish(p, end, line.comment, "end of line"))
+            script_.unparsed_headers.push_back(keyword);
+        else
+            script_.items.emplace_back(std::move(line));
     }
 
     void line(const char* begin, const char* end) {
         const char* p = skip_blanks(begin, end);
-        if (p == end) return add_blank();
+        if (p == end) {
+            broken_track_ = false;
+            return add_blank();
+        }
         if (*p == '#') return add_comment(ast::CommentLine{ast::Text(p, end - p)});
+        if (*p != '|') broken_track_ = false;
         std::string_view first = token_at(p, end);
         if (first == "hal") return header<ast::VersionLine>(p, end, grammar::parse_version);
         if (first == "rate") return header<ast::RateLine>(p, end, grammar::parse_rate);
@@ -146,13 +160,14 @@ private:
 
     void end_line(const char* p, const char* end) {
         ast::EndLine line{ast::Text(p, 3), {}};
-        if (!finish(p + 3, end, line.comment, "end of line")) return;
+        bool clean = finish(p + 3, end, line.comment, "end of line");
         ast::Action* action = open_action();
         if (!action) {
-            diagnostics_.error("E017", span(p, p + 3), "'end' without an open action");
+            if (clean) diagnostics_.error("E017", span(p, p + 3), "'end' without an open action");
             return;
         }
-        action->end = line;
+        if (clean) action->end = line;
+        else ++action->unparsed_lines;
         in_action_ = false;
     }
 
@@ -165,17 +180,31 @@ private:
             return;
         }
         ast::TrackLine line;
-        if (auto error = grammar::parse_track(p, end, line))
-            return syntax_error(error->where, end, error->expected);
-        bool atoms = boost::get<ast::AtomsBody>(&line.body.get()) != nullptr;
-        if (!finish(p, end, line.comment, atoms ? "an atom (e.g. G 14f +3.2)" : "end of line"))
+        auto error = grammar::parse_track(p, end, line);
+        if (error) syntax_error(error->where, end, error->expected);
+        bool atoms = !error && boost::get<ast::AtomsBody>(&line.body.get()) != nullptr;
+        if (error || !finish(p, end, line.comment, atoms ? "an atom (e.g. G 14f +3.2)" : "end of line")) {
+            ++action->unparsed_lines;
+            broken_track_ = true;  // its continuation lines go with it
             return;
+        }
         action->items.emplace_back(ast::Track{line, {}});
     }
 
     // A '|' line extends the quantitative track right above it; comment lines
     // between the two become part of the track.
     void continuation_line(const char* p, const char* end) {
+        ast::Continuation line;
+        line.bar = ast::Text(p, 1);
+        const char* q = p + 1;
+        auto error = grammar::parse_atoms(q, end, line.atoms);
+        if (error) syntax_error(error->where, end, error->expected);
+        if (error || !finish(q, end, line.comment, "an atom (e.g. G 14f +3.2)")) {
+            if (ast::Action* action = open_action()) ++action->unparsed_lines;
+            broken_track_ = true;
+            return;
+        }
+        if (broken_track_) return;  // continues a line that did not parse
         ast::Track* track = track_above();
         if (!track) {
             diagnostics_.error("E020", span(p, p + 1),
@@ -185,12 +214,6 @@ private:
                                   std::nullopt});
             return;
         }
-        ast::Continuation line;
-        line.bar = ast::Text(p, 1);
-        const char* q = p + 1;
-        if (auto error = grammar::parse_atoms(q, end, line.atoms))
-            return syntax_error(error->where, end, error->expected);
-        if (!finish(q, end, line.comment, "an atom (e.g. G 14f +3.2)")) return;
         ast::Action* action = open_action();
         std::size_t track_index = action->items.size() - 1;
         while (!std::holds_alternative<ast::Track>(action->items[track_index])) --track_index;
@@ -220,6 +243,7 @@ private:
     ast::Script script_;
     bool in_action_ = false;
     bool seen_action_ = false;
+    bool broken_track_ = false;  // the last track line, or its continuation, did not parse
 };
 
 }  // namespace

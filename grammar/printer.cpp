@@ -12,13 +12,30 @@ void append(std::string& out, const ast::Quantity& q) {
     out.append(q.unit);
 }
 
-void append_atoms(std::string& out, const std::vector<ast::Atom>& atoms) {
+// Column widths of one action, so its tracks read as a table: names padded
+// to one column; initial and constant values, durations and displacements
+// right-aligned.
+struct Widths {
+    std::uint32_t name = 0, value = 0, duration = 0, displacement = 0;
+};
+
+std::uint32_t width_of(const ast::Quantity& q) {
+    return count_code_points(q.number) + count_code_points(q.unit);
+}
+
+void pad_left(std::string& out, std::uint32_t width, std::uint32_t used) {
+    if (width > used) out.append(width - used, ' ');
+}
+
+void append_atoms(std::string& out, const std::vector<ast::Atom>& atoms, const Widths& w) {
     for (std::size_t i = 0; i < atoms.size(); ++i) {
-        if (i) out += "  ";
+        out += i ? "  " : " ";
         out.append(atoms[i].kineteme);
         out += ' ';
+        pad_left(out, w.duration, width_of(atoms[i].duration));
         append(out, atoms[i].duration);
         out += ' ';
+        pad_left(out, w.displacement, width_of(atoms[i].displacement));
         append(out, atoms[i].displacement);
     }
 }
@@ -87,10 +104,20 @@ private:
         out_.append(a.open.name);
         end_line(out_, a.open.comment);
 
-        std::uint32_t width = 0;
-        for (const ast::ActionItem& item : a.items)
-            if (auto* t = std::get_if<ast::Track>(&item))
-                width = std::max(width, count_code_points(track_name(t->head.name)));
+        Widths widths;
+        for (const ast::ActionItem& item : a.items) {
+            auto* t = std::get_if<ast::Track>(&item);
+            if (!t) continue;
+            widths.name = std::max(widths.name, count_code_points(track_name(t->head.name)));
+            if (auto* q = boost::get<ast::AtomsBody>(&t->head.body.get()))
+                widths.value = std::max(widths.value, width_of(q->initial));
+            if (auto* c = boost::get<ast::ConstantBody>(&t->head.body.get()))
+                widths.value = std::max(widths.value, width_of(c->value));
+            for (const ast::Atom* atom : ast::atoms_of(*t)) {
+                widths.duration = std::max(widths.duration, width_of(atom->duration));
+                widths.displacement = std::max(widths.displacement, width_of(atom->displacement));
+            }
+        }
 
         bool blank = false;
         bool started = false;
@@ -106,44 +133,46 @@ private:
                 out_ += "  ";
                 print(*c);
             } else {
-                print(std::get<ast::Track>(item), width);
+                print(std::get<ast::Track>(item), widths);
             }
         }
         out_ += "end";
         end_line(out_, a.end ? a.end->comment : ast::Text{});
     }
 
-    void print(const ast::Track& t, std::uint32_t width) {
+    void print(const ast::Track& t, const Widths& w) {
         std::string name = track_name(t.head.name);
         out_ += "  ";
         out_ += name;
-        out_.append(width - count_code_points(name), ' ');
+        pad_left(out_, w.name, count_code_points(name));
         const auto& body = t.head.body.get();
         if (auto* c = boost::get<ast::ConstantBody>(&body)) {
             out_ += " = ";
+            pad_left(out_, w.value, width_of(c->value));
             append(out_, c->value);
-        } else if (auto* w = boost::get<ast::WordBody>(&body)) {
+        } else if (auto* word = boost::get<ast::WordBody>(&body)) {
             out_ += " : ";
-            out_.append(w->word);
+            out_.append(word->word);
         } else {
             auto& q = boost::get<ast::AtomsBody>(body);
-            out_ += ' ';
+            out_ += "   ";
+            pad_left(out_, w.value, width_of(q.initial));
             append(out_, q.initial);
             out_ += " |";
-            if (!q.atoms.empty()) out_ += ' ';
-            append_atoms(out_, q.atoms);
+            append_atoms(out_, q.atoms, w);
         }
         end_line(out_, t.head.comment);
+        // continuation lines put their '|' under the head line's
+        std::string indent(2 + w.name + 3 + w.value + 1, ' ');
         for (const ast::Continuation& c : t.continuations) {
-            out_ += "    ";
+            out_ += indent;
             if (c.bar.empty()) {
                 out_.append(c.comment);
                 out_ += '\n';
                 continue;
             }
             out_ += '|';
-            if (!c.atoms.empty()) out_ += ' ';
-            append_atoms(out_, c.atoms);
+            append_atoms(out_, c.atoms, w);
             end_line(out_, c.comment);
         }
     }

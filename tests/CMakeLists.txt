@@ -1,1 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# ---- unit tests (GoogleTest) ----------------------------------------------
+add_executable(hal_unit_tests
+  unit/checker_test.cpp
+  unit/fuzz_test.cpp
+  unit/kineteme_test.cpp
+  unit/parser_test.cpp
+  unit/printer_test.cpp
+  unit/render_test.cpp
+  unit/source_file_test.cpp)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar GTest::gtest GTest::gtest_main)
+target_compile_definitions(hal_unit_tests PRIVATE
+  HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+gtest_discover_tests(hal_unit_tests PROPERTIES TIMEOUT 300)
+
+# ---- language tests: tests/lang/NAME.hal and the exact `hal check` report in
+# tests/lang/NAME.expect (empty: the file is valid) ---------------------------
+file(GLOB lang_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/lang CONFIGURE_DEPENDS lang/*.hal)
+foreach(case ${lang_cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME lang.${name}
+    COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/lang
+            -DCASE=${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/lang/run_case.cmake)
+endforeach()
+
+# ---- formatter golden tests: tests/fmt/NAME.input -> NAME.expect ------------
+file(GLOB fmt_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/fmt CONFIGURE_DEPENDS fmt/*.input)
+foreach(case ${fmt_cases})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME fmt.${name}
+    COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/fmt
+            -DCASE=${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/fmt/run_case.cmake)
+endforeach()
+
+# ---- command-line behaviour: exit status and output -------------------------
+add_subdirectory(cli)
