@@ -11,8 +11,6 @@ endif()
 option(HAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HAL_BUILD_TESTS "Build the tests" ON)
 option(HAL_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
-set(HAL_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
-    "The motion-capture corpus the corpus tests read (never copied into the repository)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HAL_SANITIZE)

@@ -1,8 +1,11 @@
 // hal: one executable, one subcommand per job. Exit status: 0 success,
 // 1 diagnostics, 2 usage or I/O error.
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "diagnostics/render.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts",
@@ -16,6 +19,15 @@ int main(int argc, char** argv) {
     hal::cli::add_check_command(app, status);
     hal::cli::add_fmt_command(app, status);
 
+    auto is_subcommand = [&app](const std::string& name) {
+        for (const CLI::App* sub : app.get_subcommands({}))
+            if (sub->get_name() == name) return true;
+        return false;
+    };
+    if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) {
+        hal::render_plain_error(std::cerr, fmt::format("unknown subcommand '{}' (see 'hal --help')", argv[1]));
+        return hal::cli::status_usage;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -36,3 +36,8 @@ endforeach()
 
 # ---- command-line behaviour: exit status and output -------------------------
 add_subdirectory(cli)
+
+# ---- the docs show what the tool does ---------------------------------------
+add_test(NAME docs.notation_example
+  COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DDOC=${CMAKE_SOURCE_DIR}/docs/notation.md
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_notation_example.cmake)
