@@ -26,29 +26,28 @@ int run_check(const CheckOptions& options) {
     bool io_failed = false;
     std::size_t errors = 0, failed_files = 0;
     if (json) std::cout << "{\"files\":[";
-    for (std::size_t i = 0; i < options.files.size(); ++i) {
-        const std::string& path = options.files[i];
-        std::string error;
-        std::optional<std::string> text = read_file(path, error);
-        if (!text) {
-            render_plain_error(std::cerr, error);
+    bool first = true;
+    for (const std::string& path : options.files) {
+        std::optional<SourceFile> source = read_source(path);
+        if (!source) {
             io_failed = true;
             continue;
         }
-        SourceFile file(path == "-" ? "<stdin>" : path, std::move(*text));
+        const SourceFile& file = *source;
         Diagnostics diagnostics;
         parse_and_check(file, diagnostics);
         std::vector<Diagnostic> sorted = diagnostics.sorted();
         errors += sorted.size();
         failed_files += !sorted.empty();
         if (json) {
-            std::cout << (i ? "," : "") << "{\"file\":" << json_quote(file.path())
+            std::cout << (first ? "" : ",") << "{\"file\":" << json_quote(file.path())
                       << ",\"errors\":" << sorted.size() << ",\"diagnostics\":[";
             for (std::size_t k = 0; k < sorted.size(); ++k) {
                 if (k) std::cout << ',';
                 render_json(std::cout, file, sorted[k]);
             }
             std::cout << "]}";
+            first = false;
         } else {
             for (const Diagnostic& d : sorted) render_text(std::cerr, file, d);
         }

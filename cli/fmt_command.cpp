@@ -23,14 +23,12 @@ struct FmtOptions {
 int run_fmt(const FmtOptions& options) {
     int status = status_ok;
     for (const std::string& path : options.files) {
-        std::string error;
-        std::optional<std::string> text = read_file(path, error);
-        if (!text) {
-            render_plain_error(std::cerr, error);
+        std::optional<SourceFile> source = read_source(path);
+        if (!source) {
             status = status_usage;
             continue;
         }
-        SourceFile file(path == "-" ? "<stdin>" : path, std::move(*text));
+        const SourceFile& file = *source;
         Diagnostics diagnostics;
         ast::Script script = parse(file, diagnostics);
         if (diagnostics.has_errors()) {
@@ -50,7 +48,8 @@ int run_fmt(const FmtOptions& options) {
             if (path == "-") {
                 render_plain_error(std::cerr, "-i cannot rewrite standard input");
                 status = status_usage;
-            } else if (formatted != file.text() && !write_file_atomically(path, formatted, error)) {
+            } else if (std::string error;
+                       formatted != file.text() && !write_file_atomically(path, formatted, error)) {
                 render_plain_error(std::cerr, error);
                 status = status_usage;
             }

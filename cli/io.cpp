@@ -1,5 +1,7 @@
 #include "cli/io.hpp"
 
+#include "diagnostics/render.hpp"
+
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -35,6 +37,16 @@ std::optional<std::string> read_file(const std::string& path, std::string& error
         return std::nullopt;
     }
     return text;
+}
+
+std::optional<SourceFile> read_source(const std::string& path) {
+    std::string error;
+    std::optional<std::string> text = read_file(path, error);
+    if (!text) {
+        render_plain_error(std::cerr, error);
+        return std::nullopt;
+    }
+    return SourceFile(path == "-" ? "<stdin>" : path, std::move(*text));
 }
 
 bool write_file_atomically(const std::string& path, const std::string& contents, std::string& error) {

@@ -51,6 +51,9 @@ hal_cli_test(check_json_valid ARGS check --format=json ${examples} STATUS 0
   STDOUT "^{\"files\":\\[{\"file\":\"[^\"]*\",\"errors\":0,\"diagnostics\":\\[\\]},")
 hal_cli_test(check_io_error_wins ARGS check ${src}/tests/lang/e041_b_to_y.hal missing.hal STATUS 2
   STDERR "error\\[E041\\].*cannot read 'missing.hal'.*hal: 1 error in 1 of 2 files")
+hal_cli_test(check_json_after_io_error ARGS check --format=json missing.hal ${src}/tests/lang/e041_b_to_y.hal
+  STATUS 2 STDOUT "^{\"files\":\\[{\"file\":\"[^\"]*e041_b_to_y.hal\",\"errors\":1,.*\\]}\n$"
+  STDERR "cannot read 'missing.hal'")
 hal_cli_test(check_stdin ARGS check - INPUT ${src}/tests/lang/e041_b_to_y.hal STATUS 1
   STDERR "^<stdin>:[0-9]+:[0-9]+: error\\[E041\\]")
 

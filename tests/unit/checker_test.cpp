@@ -115,7 +115,7 @@ TEST(Checker, DuplicateNamesPointAtTheFirst) {
     Checked c(header + "meta a \"1\"\nmeta a \"2\"\naction x\n  j.rx = 0\n  j.rx = 1\nend\n"
                        "action x\n  j.rx = 0\nend\naction y\nend\n");
     EXPECT_EQ(c.codes(), (Codes{"4:6 E013", "7:3 E030", "9:8 E018", "12:8 E019"}));
-    const Diagnostic& d = c.diagnostics.sorted()[1];
+    const Diagnostic d = c.diagnostics.sorted()[1];
     ASSERT_EQ(d.notes.size(), 1u);
     ASSERT_TRUE(d.notes[0].span);
     EXPECT_EQ(c.file.locate(d.notes[0].span->begin).line, 6u);
