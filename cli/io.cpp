@@ -65,6 +65,9 @@ bool write_file_atomically(const std::string& path, const std::string& contents,
             return false;
         }
     }
+    std::error_code ec;  // keep the replaced file's permissions
+    if (auto existing = std::filesystem::status(path, ec); !ec && std::filesystem::exists(existing))
+        std::filesystem::permissions(temporary, existing.permissions(), ec);
     if (std::rename(temporary.c_str(), path.c_str()) != 0) {
         error = fmt::format("cannot replace '{}': {}", path, std::strerror(errno));
         std::remove(temporary.c_str());

@@ -105,7 +105,7 @@ struct BlankLine {};
 
 struct ActionLine {  // "action walk"
     Text keyword;
-    Text name;
+    Text name;  // empty when the line had a syntax error
     Text comment;
 };
 struct EndLine {
@@ -126,7 +126,9 @@ using Item = std::variant<VersionLine, RateLine, SkeletonLine, MetaLine, Comment
 
 struct Script {
     std::vector<Item> items;
-    std::vector<Text> unparsed_headers;  // keywords of header lines with syntax errors
+    // Keywords of header lines already reported (syntax error or misplaced):
+    // the checker does not call them missing.
+    std::vector<Text> rejected_headers;
 };
 
 // The atoms of a track in order: its head line's, then its continuations'.

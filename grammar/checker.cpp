@@ -43,7 +43,7 @@ public:
             if (!std::holds_alternative<ast::CommentLine>(item) && !std::holds_alternative<ast::BlankLine>(item))
                 first_statement = false;
         }
-        for (ast::Text keyword : script.unparsed_headers) {
+        for (ast::Text keyword : script.rejected_headers) {
             version_seen_ |= keyword == "hal";
             rate_seen_ |= keyword == "rate";
         }
@@ -151,10 +151,12 @@ private:
     }
 
     void action(const ast::Action& a) {
-        auto [it, fresh] = action_names_.emplace(a.open.name, span(a.open.name));
-        if (!fresh)
-            diag_.error("E018", span(a.open.name), fmt::format("duplicate action '{}'", a.open.name))
-                .notes.push_back({"first defined here", it->second});
+        if (!a.open.name.empty()) {  // empty: the action line did not parse
+            auto [it, fresh] = action_names_.emplace(a.open.name, span(a.open.name));
+            if (!fresh)
+                diag_.error("E018", span(a.open.name), fmt::format("duplicate action '{}'", a.open.name))
+                    .notes.push_back({"first defined here", it->second});
+        }
         checked::Action result{std::string(a.open.name), {}};
         std::unordered_map<std::string, Span> names;
         std::vector<std::pair<const ast::Track*, double>> timed;  // valid quantitative tracks

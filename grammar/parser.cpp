@@ -95,7 +95,9 @@ private:
         if (ast::Action* action = open_action()) {
             const ast::Text& kw = action->open.keyword;
             diagnostics_.error("E016", span(kw.data(), kw.data() + kw.size()),
-                               fmt::format("action '{}' has no 'end'", action->open.name))
+                               action->open.name.empty()
+                                   ? std::string("action has no 'end'")
+                                   : fmt::format("action '{}' has no 'end'", action->open.name))
                 .notes.push_back({"every action ends with a line holding 'end'", std::nullopt});
         }
         in_action_ = false;
@@ -108,13 +110,14 @@ private:
             diagnostics_.error("E014", span(p, p + keyword.size()),
                                fmt::format("'{}' belongs in the header, before the first action",
                                            keyword));
+            script_.rejected_headers.push_back(keyword);
             return;
         }
         Line line;
         auto error = parse(p, end, line);
         if (error) syntax_error(error->where, end, error->expected);
         if (error || !finish(p, end, line.comment, "end of line"))
-            script_.unparsed_headers.push_back(keyword);
+            script_.rejected_headers.push_back(keyword);
         else
             script_.items.emplace_back(std::move(line));
     }
@@ -148,13 +151,17 @@ private:
         else script_.items.emplace_back(comment);
     }
 
+    // A broken action line still opens an action (with no name), so its
+    // tracks and its 'end' cause no second error.
     void action_line(const char* p, const char* end) {
         ast::ActionLine line;
-        if (auto error = grammar::parse_action(p, end, line))
-            return syntax_error(error->where, end, error->expected);
-        if (!finish(p, end, line.comment, "end of line")) return;
+        const char* keyword = p;
+        auto error = grammar::parse_action(p, end, line);
+        if (error) syntax_error(error->where, end, error->expected);
+        bool clean = !error && finish(p, end, line.comment, "end of line");
+        if (!clean) line = ast::ActionLine{ast::Text(keyword, 6), ast::Text(keyword + 6, 0), {}};
         close_open_action();
-        script_.items.emplace_back(ast::Action{line, {}, std::nullopt});
+        script_.items.emplace_back(ast::Action{line, {}, std::nullopt, clean ? 0 : 1});
         in_action_ = seen_action_ = true;
     }
 

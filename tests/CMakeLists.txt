@@ -41,3 +41,7 @@ add_subdirectory(cli)
 add_test(NAME docs.notation_example
   COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DDOC=${CMAKE_SOURCE_DIR}/docs/notation.md
           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_notation_example.cmake)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.diagnostics_examples
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostics_examples.py
+          $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_BINARY_DIR}/diagnostics_examples)
