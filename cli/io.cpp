@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace hal::cli {
@@ -42,6 +43,8 @@ std::optional<std::string> read_file(const std::string& path, std::string& error
 std::optional<SourceFile> read_source(const std::string& path) {
     std::string error;
     std::optional<std::string> text = read_file(path, error);
+    if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
+        error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
     if (!text) {
         render_plain_error(std::cerr, error);
         return std::nullopt;

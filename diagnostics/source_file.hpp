@@ -14,6 +14,7 @@ struct LineColumn {
     std::uint32_t column = 1;  // 1-based, in code points
 };
 
+// Contract: the text is shorter than 4 GiB (offsets are 32-bit).
 class SourceFile {
 public:
     SourceFile(std::string path, std::string text);
