@@ -22,12 +22,17 @@ endif()
 find_package(Boost 1.74 REQUIRED)          # Spirit X3, Fusion (header-only)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+set(HAL_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
+    "motion-capture corpus read by the corpus tests (never copied into the repository)")
 
 # Every library is included by folder: #include "grammar/parser.hpp".
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(diagnostics)
 add_subdirectory(grammar)
+add_subdirectory(runtime)
 add_subdirectory(cli)
 
 if(HAL_BUILD_TESTS)

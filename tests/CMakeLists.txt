@@ -9,10 +9,15 @@ add_executable(hal_unit_tests
   unit/parser_test.cpp
   unit/printer_test.cpp
   unit/render_test.cpp
-  unit/source_file_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar GTest::gtest GTest::gtest_main)
+  unit/rotation_test.cpp
+  unit/skeleton_check_test.cpp
+  unit/source_file_test.cpp
+  unit/unwrap_test.cpp)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
-  HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+  HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+  HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"
+  HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
 gtest_discover_tests(hal_unit_tests PROPERTIES TIMEOUT 300)
 
 # ---- language tests: tests/lang/NAME.hal and the exact `hal check` report in

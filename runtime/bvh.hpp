@@ -1,0 +1,47 @@
+// BVH files: reading any BVH seen in practice, and writing the one profile
+// every consumer loads (Blender, three.js, Assimp).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "diagnostics/diagnostic.hpp"
+#include "diagnostics/source_file.hpp"
+#include "runtime/clip.hpp"
+
+namespace hal::runtime {
+
+struct BvhReadOptions {
+    // Overrides the file's Frame Time (frames per second), when set.
+    std::optional<double> rate;
+};
+
+// Reads HIERARCHY and MOTION. Accepts any channel order per joint, 3 or 6
+// channels on any joint, End Site, tabs or spaces, LF / CRLF / mixed line
+// endings, a UTF-8 BOM. Every problem is a diagnostic at its file:line:col
+// (codes E1xx, docs/formats.md); returns nullopt when there is any.
+std::optional<Motion> read_bvh(const SourceFile& file, Diagnostics& diagnostics,
+                               const BvhReadOptions& options = {});
+
+// Whether `motion` is in the writer's profile: one root with position
+// channels X Y Z then three rotation channels, every other joint exactly three
+// rotation channels, pre = I, root offset 0 0 0, unique names of
+// [A-Za-z0-9_] only. Returns an empty string if so, else what is not.
+std::string bvh_profile_problem(const Skeleton& skeleton);
+
+// The BVH text of a motion in the writer's profile (contract:
+// bvh_profile_problem(m.skeleton) is empty): "ROOT name" and "{" on separate
+// lines, tab indentation, LF line endings, no BOM, one frame per line,
+// Frame Time with 9 significant digits, values with up to 6 decimals.
+std::string write_bvh(const Motion& motion);
+
+// A motion in the writer's profile with the same forward kinematics as
+// `motion` (positions of every joint and end site): ASF pre-rotations are
+// folded into the rotations, missing rotation channels added, rotations
+// re-expressed in ZXY order (kept when a joint already has three), constant
+// position channels of non-root joints folded into their offsets, names
+// made plain and unique. Moving position channels on a non-root joint cannot
+// be expressed: returns nullopt and sets `problem`.
+std::optional<Motion> to_bvh_profile(const Motion& motion, std::string& problem);
+
+}  // namespace hal::runtime

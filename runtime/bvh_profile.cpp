@@ -1,0 +1,123 @@
+// to_bvh_profile: any motion → the BVH writer's profile, keeping its forward
+// kinematics (see bvh.hpp).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "runtime/bvh.hpp"
+
+namespace hal::runtime {
+namespace {
+
+// [A-Za-z0-9_] only, unique: other characters become '_', repeats get a
+// numeric suffix.
+std::vector<std::string> plain_unique_names(const Skeleton& skeleton) {
+    std::vector<std::string> names;
+    std::set<std::string> used;
+    for (const Joint& joint : skeleton.joints) {
+        std::string name;
+        for (char c : joint.name)
+            name += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+        if (name.empty()) name = "joint";
+        std::string candidate = name;
+        for (int n = 2; used.count(candidate); ++n) candidate = fmt::format("{}_{}", name, n);
+        used.insert(candidate);
+        names.push_back(candidate);
+    }
+    return names;
+}
+
+// `angle` plus the multiple of 360 that brings it closest to `previous`.
+double nearest_turn(double angle, double previous) {
+    return angle - 360.0 * std::round((angle - previous) / 360.0);
+}
+
+bool has_three_rotations(const Joint& joint) {
+    int n = 0;
+    for (ChannelType c : joint.channels) n += is_rotation(c);
+    return n == 3;
+}
+
+}  // namespace
+
+std::optional<Motion> to_bvh_profile(const Motion& motion, std::string& problem) {
+    const Skeleton& in = motion.skeleton;
+    const Clip& clip = motion.clip;
+    const std::vector<std::size_t> in_offsets = in.channel_offsets();
+    std::vector<std::string> names = plain_unique_names(in);
+
+    Motion out;
+    out.skeleton.source = Skeleton::Source::bvh;
+    out.skeleton.metres_per_unit = in.metres_per_unit;
+    for (std::size_t j = 0; j < in.joints.size(); ++j) {
+        const Joint& src = in.joints[j];
+        Joint joint;
+        joint.name = names[j];
+        joint.parent = src.parent;
+        joint.offset = src.offset;
+        joint.end_site = src.end_site;
+        // keep the joint's own order when its rotations can be kept as they are
+        bool keep = src.pre.isIdentity(0) && has_three_rotations(src);
+        joint.rotation_order = keep || has_three_rotations(src) ? src.rotation_order
+                                                                : *RotationOrder::from_name("ZXY");
+        if (src.parent < 0) {
+            joint.offset = Eigen::Vector3d::Zero();
+            joint.channels = {ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition};
+        } else {
+            // position channels of other joints must be constant: fold them into the offset
+            for (std::size_t c = 0; c < src.channels.size(); ++c) {
+                if (is_rotation(src.channels[c])) continue;
+                double first = clip.frames ? clip.at(0, in_offsets[j] + c) : 0;
+                for (std::size_t f = 1; f < clip.frames; ++f)
+                    if (clip.at(f, in_offsets[j] + c) != first) {
+                        problem = fmt::format("joint '{}' has a moving {} channel, which BVH can carry "
+                                              "only on the root", src.name, bvh_name(src.channels[c]));
+                        return std::nullopt;
+                    }
+                joint.offset[static_cast<int>(axis_of(src.channels[c]))] = first;
+            }
+        }
+        for (Axis a : joint.rotation_order.axes)
+            joint.channels.push_back(static_cast<ChannelType>(static_cast<int>(ChannelType::Xrotation) +
+                                                              static_cast<int>(a)));
+        out.skeleton.joints.push_back(std::move(joint));
+    }
+
+    out.clip.frame_time = clip.frame_time;
+    out.clip.frames = clip.frames;
+    out.clip.channels = out.skeleton.channel_count();
+    out.clip.values.assign(out.clip.frames * out.clip.channels, 0.0);
+    const std::vector<std::size_t> out_offsets = out.skeleton.channel_offsets();
+    for (std::size_t j = 0; j < in.joints.size(); ++j) {
+        const Joint& src = in.joints[j];
+        const Joint& dst = out.skeleton.joints[j];
+        bool keep = src.pre.isIdentity(0) && has_three_rotations(src);
+        std::size_t first_rotation = src.parent < 0 ? 3 : 0;
+        for (std::size_t f = 0; f < clip.frames; ++f) {
+            const double* values = clip.frame(f) + in_offsets[j];
+            double* target = out.clip.frame(f) + out_offsets[j];
+            Eigen::Vector3d translation = src.offset, angles = Eigen::Vector3d::Zero();
+            for (std::size_t c = 0; c < src.channels.size(); ++c) {
+                int axis = static_cast<int>(axis_of(src.channels[c]));
+                if (is_rotation(src.channels[c])) angles[axis] = values[c];
+                else translation[axis] = values[c];
+            }
+            if (src.parent < 0)
+                for (int a = 0; a < 3; ++a) target[a] = translation[a];
+            Eigen::Vector3d ordered;
+            for (int i = 0; i < 3; ++i) ordered[i] = angles[static_cast<int>(src.rotation_order.axes[i])];
+            if (!keep) {
+                Eigen::Matrix3d local = src.pre * rotation_matrix(src.rotation_order, ordered) * src.pre.transpose();
+                ordered = euler_angles(dst.rotation_order, local);
+                if (f > 0)  // keep each angle continuous from frame to frame
+                    for (int i = 0; i < 3; ++i)
+                        ordered[i] = nearest_turn(ordered[i], out.clip.frame(f - 1)[out_offsets[j] + first_rotation + i]);
+            }
+            for (int i = 0; i < 3; ++i) target[first_rotation + i] = ordered[i];
+        }
+    }
+    return out;
+}
+
+}  // namespace hal::runtime
