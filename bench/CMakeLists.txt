@@ -4,9 +4,19 @@ find_package(benchmark REQUIRED)
 add_executable(hal_bench_front_end front_end_bench.cpp)
 target_link_libraries(hal_bench_front_end PRIVATE hal_grammar benchmark::benchmark)
 
+# BVH and AMC reading and writing: generated ~20 MB files and the largest
+# corpus BVH and AMC (MB/s).
+add_executable(hal_bench_runtime acclaim_bench.cpp bvh_bench.cpp)
+target_link_libraries(hal_bench_runtime PRIVATE hal_runtime benchmark::benchmark)
+target_compile_definitions(hal_bench_runtime PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.
 if(HAL_BUILD_TESTS)
   add_test(NAME bench.front_end_runs
     COMMAND hal_bench_front_end --benchmark_min_time=0.01 --benchmark_filter=BM_Parse$)
+  add_test(NAME bench.bvh_runs
+    COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_BvhReadGenerated)
+  add_test(NAME bench.acclaim_runs
+    COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_AmcReadGenerated)
 endif()

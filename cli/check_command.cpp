@@ -1,6 +1,7 @@
 // hal check FILE...: parse and check scripts, report every problem.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,9 @@
 #include "cli/io.hpp"
 #include "diagnostics/render.hpp"
 #include "grammar/checker.hpp"
+#include "grammar/parser.hpp"
+#include "grammar/skeleton_check.hpp"
+#include "cli/skeleton_channels.hpp"
 
 namespace hal::cli {
 namespace {
@@ -15,10 +19,25 @@ namespace {
 struct CheckOptions {
     std::vector<std::string> files;
     std::string format = "text";
+    bool skeleton = true;
 };
 
 std::string plural(std::size_t n, const char* word) {
     return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+}
+
+// The tracks against the skeleton the script declares (a path relative to
+// the script's folder), when it declares one.
+void check_skeleton(const ast::Script& script, const SourceFile& file, Diagnostics& diagnostics) {
+    const ast::SkeletonLine* line = skeleton_line(script);
+    if (!line) return;
+    std::filesystem::path path = ast::unquote(line->path);
+    if (path.is_relative() && file.path() != "<stdin>") path = std::filesystem::path(file.path()).parent_path() / path;
+    std::string why;
+    if (std::optional<SkeletonChannels> skeleton = load_skeleton_channels(path.string(), why))
+        check_tracks_against(script, file, *skeleton, diagnostics);
+    else
+        skeleton_unusable(*line, file, why, diagnostics);
 }
 
 int run_check(const CheckOptions& options) {
@@ -35,7 +54,9 @@ int run_check(const CheckOptions& options) {
         }
         const SourceFile& file = *source;
         Diagnostics diagnostics;
-        parse_and_check(file, diagnostics);
+        ast::Script script = parse(file, diagnostics);
+        check(script, file, diagnostics);
+        if (options.skeleton) check_skeleton(script, file, diagnostics);
         std::vector<Diagnostic> sorted = diagnostics.sorted();
         errors += sorted.size();
         failed_files += !sorted.empty();
@@ -72,7 +93,11 @@ void add_check_command(CLI::App& app, int& status) {
         ->required();
     sub->add_option("--format", options->format, "Output: text (diagnostics on stderr) or json (on stdout)")
         ->check(CLI::IsMember({"text", "json"}));
-    sub->footer("Exit status: 0 all valid, 1 diagnostics, 2 usage or I/O error.");
+    sub->add_flag("!--no-skeleton", options->skeleton,
+                  "Do not check the tracks against the script's skeleton file");
+    sub->footer("A script's 'skeleton' file (relative to the script) is read, and every track must name\n"
+                "one of its joints and channels.\n"
+                "Exit status: 0 all valid, 1 diagnostics, 2 usage or I/O error.");
     sub->callback([options, &status] { status = run_check(*options); });
 }
 

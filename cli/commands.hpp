@@ -16,5 +16,7 @@ enum Status : int {
 
 void add_check_command(CLI::App& app, int& status);
 void add_fmt_command(CLI::App& app, int& status);
+void add_info_command(CLI::App& app, int& status);
+void add_convert_command(CLI::App& app, int& status);
 
 }  // namespace hal::cli

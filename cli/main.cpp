@@ -8,7 +8,7 @@
 #include "diagnostics/render.hpp"
 
 int main(int argc, char** argv) {
-    CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts",
+    CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts; read, describe and convert motion capture",
                  "hal"};
     app.set_version_flag("--version", "hal 0.1 (notation version 1)");
     app.require_subcommand(1);
@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
     int status = hal::cli::status_ok;
     hal::cli::add_check_command(app, status);
     hal::cli::add_fmt_command(app, status);
+    hal::cli::add_info_command(app, status);
+    hal::cli::add_convert_command(app, status);
 
     auto is_subcommand = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({}))

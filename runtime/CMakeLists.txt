@@ -1,7 +1,12 @@
 # hal_runtime: the motion model (skeletons, clips), file formats (BVH,
 # ASF/AMC), forward kinematics.
 add_library(hal_runtime
+  amc_reader.cpp
+  amc_writer.cpp
+  asf_reader.cpp
   bvh_profile.cpp
+  bvh_reader.cpp
+  bvh_writer.cpp
   forward_kinematics.cpp
   rotation.cpp
   skeleton.cpp

@@ -39,9 +39,12 @@ std::string write_bvh(const Motion& motion);
 // `motion` (positions of every joint and end site): ASF pre-rotations are
 // folded into the rotations, missing rotation channels added, rotations
 // re-expressed in ZXY order (kept when a joint already has three), constant
-// position channels of non-root joints folded into their offsets, names
-// made plain and unique. Moving position channels on a non-root joint cannot
-// be expressed: returns nullopt and sets `problem`.
+// position channels of non-root joints (within 1e-6 of the skeleton's size)
+// folded into their offsets, names made plain and unique. A root with a
+// single child whose position moves (Bandai's joint_Root above Hips) is
+// dropped, with its own trajectory, and the child becomes the root: every
+// other joint keeps its forward kinematics. Moving position channels on any
+// other non-root joint cannot be expressed: returns nullopt and sets `problem`.
 std::optional<Motion> to_bvh_profile(const Motion& motion, std::string& problem);
 
 }  // namespace hal::runtime

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "runtime/bvh.hpp"
+#include "runtime/forward_kinematics.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -39,9 +40,71 @@ bool has_three_rotations(const Joint& joint) {
     return n == 3;
 }
 
+// Whether channel `c` keeps its first frame's value (within `tolerance`).
+bool constant_channel(const Clip& clip, std::size_t c, double tolerance) {
+    for (std::size_t f = 1; f < clip.frames; ++f)
+        if (std::abs(clip.at(f, c) - clip.at(0, c)) > tolerance) return false;
+    return true;
+}
+
+// A root with a single child and no end site, whose child has moving
+// position channels, is a placeholder (Bandai's joint_Root, on the floor
+// under the hips): the child becomes the root, with its world transform, so
+// that its moving position can be written as the BVH root's. The placeholder
+// is dropped with its own trajectory. Returns nullopt when the root is not
+// such a placeholder.
+std::optional<Motion> without_placeholder_root(const Motion& motion, double tolerance) {
+    const Skeleton& in = motion.skeleton;
+    if (in.joints.size() < 2 || in.joints[0].end_site) return std::nullopt;
+    int children = 0;
+    for (const Joint& j : in.joints) children += j.parent == 0;
+    if (children != 1 || in.joints[1].parent != 0) return std::nullopt;
+    const std::size_t first = in.joints[0].channels.size();
+    bool child_moves = false;
+    for (std::size_t c = 0; c < in.joints[1].channels.size(); ++c)
+        child_moves |= !is_rotation(in.joints[1].channels[c]) && !constant_channel(motion.clip, first + c, tolerance);
+    if (!child_moves) return std::nullopt;
+
+    Motion out;
+    out.skeleton = in;
+    out.skeleton.joints.erase(out.skeleton.joints.begin());
+    for (Joint& j : out.skeleton.joints) j.parent -= 1;
+    Joint& root = out.skeleton.joints[0];
+    root.parent = -1;
+    root.pre = Eigen::Matrix3d::Identity();
+    if (!has_three_rotations(in.joints[1])) root.rotation_order = *RotationOrder::from_name("ZXY");
+    root.channels = {ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition};
+    for (Axis a : root.rotation_order.axes)
+        root.channels.push_back(static_cast<ChannelType>(static_cast<int>(ChannelType::Xrotation) + static_cast<int>(a)));
+
+    const std::size_t dropped = in.joints[0].channels.size();
+    const std::size_t child_channels = in.joints[1].channels.size();
+    out.clip = motion.clip;
+    out.clip.channels = out.skeleton.channel_count();
+    out.clip.values.clear();
+    ForwardKinematics fk(in);
+    Pose pose;
+    for (std::size_t f = 0; f < motion.clip.frames; ++f) {
+        const double* frame = motion.clip.frame(f);
+        fk.pose(frame, pose);
+        for (int a = 0; a < 3; ++a) out.clip.values.push_back(pose.joints[1][a]);
+        Eigen::Vector3d angles = euler_angles(root.rotation_order, pose.rotations[1]);
+        for (int a = 0; a < 3; ++a) {
+            double previous = f ? out.clip.values[(f - 1) * out.clip.channels + 3 + a] : angles[a];
+            out.clip.values.push_back(nearest_turn(angles[a], previous));
+        }
+        out.clip.values.insert(out.clip.values.end(), frame + dropped + child_channels,
+                               frame + motion.clip.channels);
+    }
+    return out;
+}
+
 }  // namespace
 
-std::optional<Motion> to_bvh_profile(const Motion& motion, std::string& problem) {
+std::optional<Motion> to_bvh_profile(const Motion& original, std::string& problem) {
+    const double tolerance = 1e-6 * std::max(1.0, skeleton_height(original.skeleton));
+    std::optional<Motion> collapsed = without_placeholder_root(original, tolerance);
+    const Motion& motion = collapsed ? *collapsed : original;
     const Skeleton& in = motion.skeleton;
     const Clip& clip = motion.clip;
     const std::vector<std::size_t> in_offsets = in.channel_offsets();
@@ -68,14 +131,13 @@ std::optional<Motion> to_bvh_profile(const Motion& motion, std::string& problem)
             // position channels of other joints must be constant: fold them into the offset
             for (std::size_t c = 0; c < src.channels.size(); ++c) {
                 if (is_rotation(src.channels[c])) continue;
-                double first = clip.frames ? clip.at(0, in_offsets[j] + c) : 0;
-                for (std::size_t f = 1; f < clip.frames; ++f)
-                    if (clip.at(f, in_offsets[j] + c) != first) {
-                        problem = fmt::format("joint '{}' has a moving {} channel, which BVH can carry "
-                                              "only on the root", src.name, bvh_name(src.channels[c]));
-                        return std::nullopt;
-                    }
-                joint.offset[static_cast<int>(axis_of(src.channels[c]))] = first;
+                if (!constant_channel(clip, in_offsets[j] + c, tolerance)) {
+                    problem = fmt::format("joint '{}' has a moving {} channel, which BVH can carry "
+                                          "only on the root", src.name, bvh_name(src.channels[c]));
+                    return std::nullopt;
+                }
+                joint.offset[static_cast<int>(axis_of(src.channels[c]))] =
+                    clip.frames ? clip.at(0, in_offsets[j] + c) : src.offset[static_cast<int>(axis_of(src.channels[c]))];
             }
         }
         for (Axis a : joint.rotation_order.axes)

@@ -49,16 +49,15 @@ std::vector<Pose> poses(const Motion& motion) {
 double skeleton_height(const Skeleton& skeleton) {
     Pose rest;
     ForwardKinematics(skeleton).pose(nullptr, rest);
-    double lo = 0, hi = 0;
-    bool first = true;
+    if (rest.joints.empty()) return 0;
+    Eigen::Vector3d lo = rest.joints[0], hi = rest.joints[0];
     auto extend = [&](const Eigen::Vector3d& p) {
-        lo = first ? p.y() : std::min(lo, p.y());
-        hi = first ? p.y() : std::max(hi, p.y());
-        first = false;
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
     };
     for (const auto& p : rest.joints) extend(p);
     for (const auto& p : rest.end_sites) extend(p);
-    return hi - lo;
+    return (hi - lo).maxCoeff();
 }
 
 }  // namespace hal::runtime

@@ -32,8 +32,11 @@ private:
 // Every frame's pose.
 std::vector<Pose> poses(const Motion& motion);
 
-// Height of the skeleton: the extent along Y of its rest pose (joints and end
-// sites). The scale that position tolerances are stated against.
+// Size of the skeleton: the largest extent, over the three axes, of the box
+// holding its rest pose (joints and end sites) — its height for a skeleton
+// that rests standing, its span for one that rests in a T-pose or lying
+// along an axis (Bandai). The scale that position tolerances are stated
+// against.
 double skeleton_height(const Skeleton& skeleton);
 
 }  // namespace hal::runtime

@@ -3,7 +3,14 @@ include(GoogleTest)
 
 # ---- unit tests (GoogleTest) ----------------------------------------------
 add_executable(hal_unit_tests
+  unit/acclaim_corpus_test.cpp
+  unit/acclaim_malformed_test.cpp
+  unit/acclaim_test.cpp
+  unit/bvh_malformed_test.cpp
+  unit/bvh_test.cpp
   unit/checker_test.cpp
+  unit/conversion_test.cpp
+  unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
   unit/kineteme_test.cpp
   unit/parser_test.cpp
@@ -45,8 +52,30 @@ add_subdirectory(cli)
 # ---- the docs show what the tool does ---------------------------------------
 add_test(NAME docs.notation_example
   COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DDOC=${CMAKE_SOURCE_DIR}/docs/notation.md
+          -DSKELETONS=${CMAKE_SOURCE_DIR}/examples/skeletons
           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_notation_example.cmake)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.diagnostics_examples
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostics_examples.py
           $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_BINARY_DIR}/diagnostics_examples)
+
+# ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
+# agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by
+# default when blender, assimp and node are all installed (decided at the
+# first configure of a build directory); ON requires them and npm.
+find_program(HAL_BLENDER blender DOC "Blender, for the interop tests")
+find_program(HAL_ASSIMP assimp DOC "Assimp's command-line tool, for the interop tests")
+find_program(HAL_NODE node DOC "Node.js, for the interop tests (three.js)")
+if(HAL_BLENDER AND HAL_ASSIMP AND HAL_NODE)
+  set(interop_default ON)
+else()
+  set(interop_default OFF)
+endif()
+option(HAL_INTEROP "Interop tests with Blender, three.js and Assimp (needs blender, assimp, node, npm)"
+       ${interop_default})
+if(HAL_INTEROP)
+  add_subdirectory(interop)
+else()
+  message(STATUS "Interop tests (label interop) are off: install blender, assimp-utils, nodejs and npm "
+                 "(.ci/install-deps) and configure with -DHAL_INTEROP=ON")
+endif()

@@ -7,6 +7,8 @@ string(SUBSTRING "${text}" ${start} -1 rest)
 string(FIND "${rest}" "```" length)
 string(SUBSTRING "${rest}" 0 ${length} example)
 file(WRITE ${WORKDIR}/notation_example.hal "${example}")
+# its skeleton, where the example says it is
+file(COPY ${SKELETONS} DESTINATION ${WORKDIR})
 foreach(command check "fmt;--check")
   execute_process(COMMAND ${HAL} ${command} notation_example.hal WORKING_DIRECTORY ${WORKDIR}
     RESULT_VARIABLE status ERROR_VARIABLE err)

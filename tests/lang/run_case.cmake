@@ -1,7 +1,13 @@
 # Runs `hal check CASE.hal` in DIR and compares its diagnostics (stderr) with
 # CASE.expect byte for byte. An empty .expect means the file is valid (exit 0);
-# otherwise the exit status must be 1 and standard output empty.
-execute_process(COMMAND ${HAL} check ${CASE}.hal
+# otherwise the exit status must be 1 and standard output empty. Only cases
+# named skeleton_* read the skeleton their script declares (from
+# tests/lang/skeletons/); the others are checked with --no-skeleton.
+set(skeleton_flag --no-skeleton)
+if(CASE MATCHES "^skeleton_")
+  set(skeleton_flag)
+endif()
+execute_process(COMMAND ${HAL} check ${skeleton_flag} ${CASE}.hal
   WORKING_DIRECTORY ${DIR}
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(READ ${DIR}/${CASE}.expect expected)

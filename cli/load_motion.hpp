@@ -1,0 +1,32 @@
+// Loading captures for the commands: BVH, ASF (skeleton only) or AMC (with
+// its ASF), by file extension. Problems are reported on standard error.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "runtime/clip.hpp"
+
+namespace hal::cli {
+
+struct LoadOptions {
+    std::string asf;              // the skeleton of an AMC; found beside it when empty
+    std::optional<double> rate;   // overrides the file's rate (AMC: default 120)
+};
+
+enum class Format { bvh, asf, amc };
+
+struct Loaded {
+    Format format;
+    std::string skeleton_path;  // the ASF an AMC was read with
+    runtime::Motion motion;     // an ASF alone has a clip of no frames
+};
+
+// Returns nullopt after reporting: diagnostics (status 1), or a usage or
+// I/O problem (status 2), stored in `status`.
+std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status);
+
+// The format a path's extension names (any case), if any.
+std::optional<Format> format_of(const std::string& path);
+
+}  // namespace hal::cli

@@ -1,0 +1,137 @@
+# Interop tests (label `interop`, docs/interop.md): the BVH files we write
+# load with no error or warning in Blender, three.js's BVHLoader and Assimp,
+# and our forward kinematics agrees with Blender's on real corpus files.
+# Added by tests/CMakeLists.txt when HAL_INTEROP is ON.
+find_program(HAL_BLENDER blender REQUIRED DOC "Blender, for the interop tests")
+find_program(HAL_ASSIMP assimp REQUIRED DOC "Assimp's command-line tool, for the interop tests")
+find_program(HAL_NODE node REQUIRED DOC "Node.js, for the interop tests (three.js)")
+find_program(HAL_NPM npm REQUIRED DOC "npm, to install three.js for the interop tests")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# three.js, installed into the build tree at configure time (never committed):
+# the tests then never need the network, and a registry that cannot be reached
+# fails here, next to the other interop requirements, not in a test. npm runs
+# again only when the installed version is not the pinned one.
+set(HAL_THREE_VERSION 0.187.0)
+set(node_dir ${CMAKE_BINARY_DIR}/node)
+set(three_installed "")
+if(EXISTS ${node_dir}/node_modules/three/package.json)
+  file(READ ${node_dir}/node_modules/three/package.json three_json)
+  string(JSON three_installed ERROR_VARIABLE three_json_error GET "${three_json}" version)
+endif()
+if(NOT three_installed STREQUAL HAL_THREE_VERSION)
+  message(STATUS "Interop tests: npm install three@${HAL_THREE_VERSION} into ${node_dir}")
+  execute_process(
+    COMMAND ${HAL_NPM} install --no-audit --no-fund --prefix ${node_dir} three@${HAL_THREE_VERSION}
+    RESULT_VARIABLE npm_status OUTPUT_VARIABLE npm_output ERROR_VARIABLE npm_output)
+  if(NOT npm_status EQUAL 0 OR NOT EXISTS ${node_dir}/node_modules/three/examples/jsm/loaders/BVHLoader.js)
+    message(FATAL_ERROR "Interop tests: 'npm install three@${HAL_THREE_VERSION}' failed (status ${npm_status}):\n"
+                        "${npm_output}\nConfigure with -DHAL_INTEROP=OFF to build without the interop tests.")
+  endif()
+endif()
+
+add_executable(hal_fk_dump fk_dump.cpp)
+target_link_libraries(hal_fk_dump PRIVATE hal_runtime)
+
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(written ${CMAKE_CURRENT_BINARY_DIR}/written)
+set(driver ${Python3_EXECUTABLE} ${here}/interop_test.py)
+file(MAKE_DIRECTORY ${work})
+set(mocap ${HAL_MOCAP_DIR})
+
+# The three loads of one file, each a test: interop.load.<tool>.<name>.
+# SOURCE is the corpus file it was written from (the tests skip when it is
+# absent), FIXTURE the fixture that writes it.
+function(interop_load_tests name file)
+  cmake_parse_arguments(L "" "SOURCE;FIXTURE" "" ${ARGN})
+  set(blender ${HAL_BLENDER} -b --factory-startup --python-exit-code 1 -P ${here}/blender_positions.py
+              -- ${file} ${work}/load.blender.${name}.csv)
+  set(threejs ${HAL_NODE} ${here}/threejs_load.mjs ${file})
+  set(assimp ${Python3_EXECUTABLE} ${here}/assimp_load.py ${HAL_ASSIMP} ${file})
+  foreach(tool blender threejs assimp)
+    set(test interop.load.${tool}.${name})
+    if(L_SOURCE)
+      add_test(NAME ${test} COMMAND ${driver} load ${L_SOURCE} -- ${${tool}})
+    else()
+      add_test(NAME ${test} COMMAND ${${tool}})
+    endif()
+    set_tests_properties(${test} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300
+                         ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")
+    if(L_FIXTURE)
+      set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED ${L_FIXTURE})
+    endif()
+  endforeach()
+endfunction()
+
+# Our FK against Blender's on one BVH file: interop.fk_vs_blender.<name>.
+function(interop_fk_test name file)
+  cmake_parse_arguments(F "" "FIXTURE" "" ${ARGN})
+  set(test interop.fk_vs_blender.${name})
+  add_test(NAME ${test}
+    COMMAND ${driver} fk-vs-blender ${HAL_BLENDER} $<TARGET_FILE:hal_fk_dump> ${file} ${work}/fk.${name})
+  set_tests_properties(${test} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 600)
+  if(F_FIXTURE)
+    set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED ${F_FIXTURE})
+  endif()
+endfunction()
+
+# ---- 1. the corpus: our FK against Blender's, on every frame ----------------
+set(corpus_bvh
+  daz_08_01              cmu-bvh/daz-friendly/08/08_01.bvh
+  daz_10_01              cmu-bvh/daz-friendly/10/10_01.bvh
+  bandai_walk_normal_001 bandai-namco/dataset-1/dataset-1_walk_normal_001.bvh
+  bandai_kick_normal_001 bandai-namco/dataset-1/dataset-1_kick_normal_001.bvh
+  amc2bvh_16_01          cmu-bvh/amc2bvh-raw/16/16_01.bvh)
+set(corpus_amc
+  amc_16_01              cmu-amc/16/16_01.amc                           cmu-amc/16/16.asf
+  hdm05_bd_squat         hdm05/bd/HDM_bd_squat1Reps_001_120.amc        hdm05/bd/HDM_bd.asf)
+
+set(list ${corpus_bvh})
+while(list)
+  list(POP_FRONT list name path)
+  interop_fk_test(${name} ${mocap}/${path})
+endwhile()
+
+# ---- 2. the files we write: `hal convert` of the corpus files above ---------
+# One setup test per file writes written/<name>.bvh (fixture
+# interop_files.<name>); the loads and our FK against Blender's on it need it.
+get_target_property(hal_sources hal SOURCES)
+if(NOT "convert_command.cpp" IN_LIST hal_sources)
+  message(WARNING "Interop tests: the hal target has no convert subcommand (cli/convert_command.cpp) yet: "
+                  "the tests of the BVH files hal writes (interop.convert.*, interop.load.*.<file>, "
+                  "interop.fk_vs_blender.written.*) are not defined.")
+else()
+  # Not the Bandai files: `hal convert` refuses them (exit 1, "joint 'Hips'
+  # has a moving Xposition channel, which BVH can carry only on the root"):
+  # the writer's profile has position channels on the root only, and their
+  # root joint_Root never moves while its only child Hips carries the motion.
+  set(list ${corpus_bvh})
+  while(list)
+    list(POP_FRONT list name path)
+    if(NOT name MATCHES "^bandai_")
+      list(APPEND written_files ${name} ${mocap}/${path} NONE)
+    endif()
+  endwhile()
+  set(list ${corpus_amc})
+  while(list)
+    list(POP_FRONT list name path asf)
+    list(APPEND written_files ${name} ${mocap}/${path} ${mocap}/${asf})
+  endwhile()
+  while(written_files)
+    list(POP_FRONT written_files name source asf)
+    set(output ${written}/${name}.bvh)
+    if(asf STREQUAL "NONE")
+      set(asf)
+    endif()
+    add_test(NAME interop.convert.${name} COMMAND ${driver} convert $<TARGET_FILE:hal> ${source} ${output} ${asf})
+    set_tests_properties(interop.convert.${name} PROPERTIES
+      LABELS interop SKIP_RETURN_CODE 77 FIXTURES_SETUP "interop_files;interop_files.${name}")
+    interop_load_tests(${name} ${output} SOURCE ${source} FIXTURE interop_files.${name})
+    interop_fk_test(written.${name} ${output} FIXTURE interop_files.${name})
+  endwhile()
+endif()
+
+# ---- 3. the hand-written skeleton in the repository -------------------------
+interop_load_tests(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)
+interop_fk_test(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)
