@@ -18,10 +18,11 @@ struct ConvertOptions {
     std::string input, output;
     LoadOptions load;
     double rate = 0;
+    bool rate_given = false;
 };
 
 int run_convert(ConvertOptions& o) {
-    if (o.rate != 0) o.load.rate = o.rate;
+    if (o.rate_given) o.load.rate = o.rate;
     std::optional<Format> target = format_of(o.output);
     if (target != Format::bvh && target != Format::amc) {
         render_plain_error(std::cerr, fmt::format("'{}': the output must be a .bvh or .amc file", o.output));
@@ -67,11 +68,14 @@ void add_convert_command(CLI::App& app, int& status) {
     sub->add_option("input", options->input, "A .bvh or .amc file")->required();
     sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write")->required();
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)");
-    sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)");
+    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)");
     sub->footer("BVH output follows the profile every consumer loads: one root with position channels, three\n"
                 "rotation channels per joint, plain unique names. The output is written whole or not at all.\n"
                 "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.");
-    sub->callback([options, &status] { status = run_convert(*options); });
+    sub->callback([options, rate, &status] {
+        options->rate_given = rate->count() > 0;
+        status = run_convert(*options);
+    });
 }
 
 }  // namespace hal::cli

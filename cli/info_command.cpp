@@ -16,6 +16,7 @@ struct InfoOptions {
     std::string file;
     LoadOptions load;
     double rate = 0;
+    bool rate_given = false;
     std::string format = "text";
 };
 
@@ -87,7 +88,7 @@ void print_json(const InfoOptions& o, const Loaded& l, double height) {
 }
 
 int run_info(InfoOptions& o) {
-    if (o.rate != 0) o.load.rate = o.rate;
+    if (o.rate_given) o.load.rate = o.rate;
     int status;
     std::optional<Loaded> loaded = load_motion(o.file, o.load, status);
     if (!loaded) return status;
@@ -104,10 +105,13 @@ void add_info_command(CLI::App& app, int& status) {
     CLI::App* sub = app.add_subcommand("info", "Describe a capture: skeleton, channels, frames, rate, duration");
     sub->add_option("file", options->file, "A .bvh, .asf or .amc file")->required();
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC file (default: the .asf beside it)");
-    sub->add_option("--rate", options->rate, "Frame rate to use instead of the file's (AMC: 120 by default)");
+    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the file's (AMC: 120 by default)");
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
     sub->footer("Exit status: 0 success, 1 the file has problems (reported file:line:col), 2 usage or I/O error.");
-    sub->callback([options, &status] { status = run_info(*options); });
+    sub->callback([options, rate, &status] {
+        options->rate_given = rate->count() > 0;
+        status = run_info(*options);
+    });
 }
 
 }  // namespace hal::cli

@@ -70,3 +70,42 @@ hal_cli_test(fmt_in_place_refuses_bad_syntax ARGS fmt -i broken.hal STATUS 1
   COPY ${src}/tests/lang/e001_missing_bar.hal broken.hal
   SAME broken.hal ${src}/tests/lang/e001_missing_bar.hal ABSENT broken.hal.hal-tmp)
 hal_cli_test(fmt_missing_file ARGS fmt missing.hal STATUS 2 STDERR "cannot read 'missing.hal'")
+
+# hal info
+set(humanoid ${src}/examples/skeletons/humanoid.bvh)
+hal_cli_test(info_help ARGS info --help STATUS 0 STDOUT "--asf.*--rate.*--format")
+hal_cli_test(info_bvh ARGS info ${humanoid} STATUS 0
+  STDOUT "format    bvh\njoints    21\nchannels  66\nframes    1\nrate      120 fps\n.*skeleton\n  Hips  Xposition Yposition Zposition Zrotation Xrotation Yrotation\n    Spine  Zrotation")
+hal_cli_test(info_rate_override ARGS info ${humanoid} --rate 30 STATUS 0 STDOUT "rate      30 fps\nduration  0.0333333 s")
+hal_cli_test(info_json ARGS info --format=json ${humanoid} STATUS 0
+  STDOUT "^{\"file\":\"[^\"]*humanoid.bvh\",\"format\":\"bvh\",\"joint_count\":21,\"channel_count\":66,\"frames\":1,.*\"joints\":\\[{\"name\":\"Hips\",\"parent\":null,.*}\\]}\n$")
+hal_cli_test(info_asf ARGS info ${src}/tests/lang/skeletons/mini.asf STATUS 0
+  STDOUT "format    asf\njoints    3\nchannels  10\nheight    14.5 units \\(0.8184 m\\)")
+hal_cli_test(info_malformed ARGS info ${src}/tests/formats/bvh_nan.bvh STATUS 1
+  STDERR "bvh_nan.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number")
+hal_cli_test(info_amc_needs_its_asf ARGS info ${src}/tests/formats/amc_nan.amc STATUS 2
+  STDERR "needs its skeleton: give --asf FILE")
+hal_cli_test(info_unknown_format ARGS info ${src}/README.md STATUS 2
+  STDERR "unknown format \\(expected .bvh, .asf or .amc\\)")
+hal_cli_test(info_bad_rate ARGS info ${humanoid} --rate 0 STATUS 2 STDERR "--rate must be above 0")
+
+# hal convert: the output is written whole or not at all
+hal_cli_test(convert_help ARGS convert --help STATUS 0 STDOUT "-o,--output.*--asf")
+hal_cli_test(convert_bvh ARGS convert ${humanoid} -o out.bvh STATUS 0 STDOUT "^$" STDERR "^$")
+hal_cli_test(convert_malformed_writes_nothing ARGS convert ${src}/tests/formats/bvh_nan.bvh -o out.bvh STATUS 1
+  STDERR "error\\[E113\\]" ABSENT out.bvh)
+hal_cli_test(convert_bad_output ARGS convert ${humanoid} -o out.txt STATUS 2
+  STDERR "the output must be a .bvh or .amc file" ABSENT out.txt)
+hal_cli_test(convert_skeleton_only ARGS convert ${src}/tests/lang/skeletons/mini.asf -o out.bvh STATUS 2
+  STDERR "is a skeleton without motion" ABSENT out.bvh)
+hal_cli_test(convert_bvh_to_amc ARGS convert ${humanoid} -o out.amc STATUS 2
+  STDERR "AMC output needs an ASF skeleton" ABSENT out.amc)
+
+if(EXISTS ${HAL_MOCAP_DIR}/MANIFEST.tsv)
+  hal_cli_test(convert_corpus_amc ARGS convert ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc -o 16_01.bvh STATUS 0)
+  hal_cli_test(info_corpus_amc ARGS info ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc STATUS 0
+    STDOUT "joints    31\nchannels  62\nframes    322\nrate      120 fps \\(AMC stores no rate: 120 assumed, --rate sets it\\)")
+else()
+  message(WARNING "motion-capture corpus not found at ${HAL_MOCAP_DIR}: the command-line corpus tests are "
+                  "not added (set -DHAL_MOCAP_DIR=...)")
+endif()

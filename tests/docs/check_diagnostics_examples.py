@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs every example of docs/diagnostics.md and compares with what the page shows.
 
-An example is an input block (a line "`NAME.hal`:" then a ```text block) and a
+An example is an input block (a line "`NAME.hal`:" — or .bvh, .asf — then a ```text block) and a
 ```console block of "$ hal check ..." and "$ echo $?" commands, each followed
 by the output it printed (stderr and stdout together). Exits 1 on the first
 difference, naming the command.
@@ -16,7 +16,7 @@ hal, doc, workdir = sys.argv[1:4]
 text = open(doc, encoding="utf-8").read()
 os.makedirs(workdir, exist_ok=True)
 
-inputs = re.findall(r"^`([\w.-]+\.hal)`:\n\n```text\n(.*?)^```", text, re.S | re.M)
+inputs = re.findall(r"^`([\w.-]+\.(?:hal|bvh|asf))`:\n\n```text\n(.*?)^```", text, re.S | re.M)
 for name, body in inputs:
     with open(os.path.join(workdir, name), "w", encoding="utf-8", newline="") as f:
         f.write(body)

@@ -2,10 +2,14 @@
 # load with no error or warning in Blender, three.js's BVHLoader and Assimp,
 # and our forward kinematics agrees with Blender's on real corpus files.
 # Added by tests/CMakeLists.txt when HAL_INTEROP is ON.
-find_program(HAL_BLENDER blender REQUIRED DOC "Blender, for the interop tests")
-find_program(HAL_ASSIMP assimp REQUIRED DOC "Assimp's command-line tool, for the interop tests")
-find_program(HAL_NODE node REQUIRED DOC "Node.js, for the interop tests (three.js)")
-find_program(HAL_NPM npm REQUIRED DOC "npm, to install three.js for the interop tests")
+foreach(tool blender assimp node npm)
+  string(TOUPPER ${tool} var)
+  find_program(HAL_${var} ${tool})
+  if(NOT HAL_${var})
+    message(FATAL_ERROR "HAL_INTEROP is ON but '${tool}' was not found: install blender, assimp-utils, "
+                        "nodejs and npm (bash .ci/install-deps), or configure with -DHAL_INTEROP=OFF")
+  endif()
+endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # three.js, installed into the build tree at configure time (never committed):
@@ -94,43 +98,38 @@ while(list)
 endwhile()
 
 # ---- 2. the files we write: `hal convert` of the corpus files above ---------
-# One setup test per file writes written/<name>.bvh (fixture
-# interop_files.<name>); the loads and our FK against Blender's on it need it.
-get_target_property(hal_sources hal SOURCES)
-if(NOT "convert_command.cpp" IN_LIST hal_sources)
-  message(WARNING "Interop tests: the hal target has no convert subcommand (cli/convert_command.cpp) yet: "
-                  "the tests of the BVH files hal writes (interop.convert.*, interop.load.*.<file>, "
-                  "interop.fk_vs_blender.written.*) are not defined.")
-else()
-  # Not the Bandai files: `hal convert` refuses them (exit 1, "joint 'Hips'
-  # has a moving Xposition channel, which BVH can carry only on the root"):
-  # the writer's profile has position channels on the root only, and their
-  # root joint_Root never moves while its only child Hips carries the motion.
-  set(list ${corpus_bvh})
-  while(list)
-    list(POP_FRONT list name path)
-    if(NOT name MATCHES "^bandai_")
-      list(APPEND written_files ${name} ${mocap}/${path} NONE)
-    endif()
-  endwhile()
-  set(list ${corpus_amc})
-  while(list)
-    list(POP_FRONT list name path asf)
-    list(APPEND written_files ${name} ${mocap}/${path} ${mocap}/${asf})
-  endwhile()
-  while(written_files)
-    list(POP_FRONT written_files name source asf)
-    set(output ${written}/${name}.bvh)
-    if(asf STREQUAL "NONE")
-      set(asf)
-    endif()
-    add_test(NAME interop.convert.${name} COMMAND ${driver} convert $<TARGET_FILE:hal> ${source} ${output} ${asf})
-    set_tests_properties(interop.convert.${name} PROPERTIES
-      LABELS interop SKIP_RETURN_CODE 77 FIXTURES_SETUP "interop_files;interop_files.${name}")
-    interop_load_tests(${name} ${output} SOURCE ${source} FIXTURE interop_files.${name})
-    interop_fk_test(written.${name} ${output} FIXTURE interop_files.${name})
-  endwhile()
-endif()
+# One setup test per file, interop.convert.<name>, writes written/<name>.bvh
+# (fixtures interop_files, all of them, and interop_files.<name>); the loads
+# and our FK against Blender's on that file need interop_files.<name>.
+#
+# Not the Bandai files: `hal convert` refuses them (exit 1, "joint 'Hips'
+# has a moving Xposition channel, which BVH can carry only on the root"):
+# the writer's profile has position channels on the root only, and their
+# root joint_Root never moves while its only child Hips carries the motion.
+set(list ${corpus_bvh})
+while(list)
+  list(POP_FRONT list name path)
+  if(NOT name MATCHES "^bandai_")
+    list(APPEND written_files ${name} ${mocap}/${path} NONE)
+  endif()
+endwhile()
+set(list ${corpus_amc})
+while(list)
+  list(POP_FRONT list name path asf)
+  list(APPEND written_files ${name} ${mocap}/${path} ${mocap}/${asf})
+endwhile()
+while(written_files)
+  list(POP_FRONT written_files name source asf)
+  set(output ${written}/${name}.bvh)
+  if(asf STREQUAL "NONE")
+    set(asf)
+  endif()
+  add_test(NAME interop.convert.${name} COMMAND ${driver} convert $<TARGET_FILE:hal> ${source} ${output} ${asf})
+  set_tests_properties(interop.convert.${name} PROPERTIES
+    LABELS interop SKIP_RETURN_CODE 77 FIXTURES_SETUP "interop_files;interop_files.${name}")
+  interop_load_tests(${name} ${output} SOURCE ${source} FIXTURE interop_files.${name})
+  interop_fk_test(written.${name} ${output} FIXTURE interop_files.${name})
+endwhile()
 
 # ---- 3. the hand-written skeleton in the repository -------------------------
 interop_load_tests(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <sstream>
 
+#include "diagnostics/render.hpp"
 #include "runtime/forward_kinematics.hpp"
 #include "test_support.hpp"
 
@@ -740,6 +743,57 @@ TEST(AmcWriter, RoundTripsWithinHalfAMillionth) {
     ASSERT_EQ(m.clip->values.size(), clip.values.size());
     for (std::size_t i = 0; i < clip.values.size(); ++i)
         EXPECT_LE(std::abs(m.clip->values[i] - clip.values[i]), 0.5e-6 + 1e-13) << i;
+}
+
+// ---- mutations ---------------------------------------------------------------
+
+// Random byte edits of a valid text, with bytes that matter to the scanners.
+std::string mutate(const std::string& text, std::mt19937& rng) {
+    static const std::string alphabet = " \t\r\n:#()-+.e0123456789xinfa\xfc";
+    std::string t = text;
+    std::uniform_int_distribution<int> edits(1, 6), kind(0, 3);
+    for (int n = edits(rng); n > 0 && !t.empty(); --n) {
+        std::size_t at = std::uniform_int_distribution<std::size_t>(0, t.size() - 1)(rng);
+        char c = alphabet[std::uniform_int_distribution<std::size_t>(0, alphabet.size() - 1)(rng)];
+        switch (kind(rng)) {
+            case 0: t[at] = c; break;
+            case 1: t.insert(t.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+            case 2: t.erase(at, std::uniform_int_distribution<std::size_t>(1, 12)(rng)); break;
+            case 3: t.resize(at); break;
+        }
+    }
+    return t;
+}
+
+// A result exactly when there is no diagnostic; every span inside the text;
+// every diagnostic renders.
+void expect_consistent(const SourceFile& file, const Diagnostics& d, bool has_result) {
+    EXPECT_EQ(has_result, d.size() == 0) << file.text();
+    EXPECT_LE(d.size(), 20u);
+    std::ostringstream out;
+    for (const Diagnostic& x : d.items()) {
+        EXPECT_LE(x.span.begin, x.span.end);
+        EXPECT_LE(x.span.end, file.text().size());
+        render_text(out, file, x);
+    }
+}
+
+TEST(AcclaimMutations, ReadersStayConsistentOnDamagedFiles) {
+    std::mt19937 rng(11);
+    for (int i = 0; i < 3000; ++i) {
+        SourceFile asf("m.asf", mutate(skeleton_text, rng));
+        Diagnostics d;
+        std::optional<Skeleton> s = read_asf(asf, d);
+        expect_consistent(asf, d, s.has_value());
+        if (s) {
+            for (std::size_t j = 1; j < s->joints.size(); ++j) ASSERT_LT(s->joints[j].parent, static_cast<int>(j));
+        }
+        SourceFile amc("m.amc", mutate(motion_text, rng));
+        Diagnostics d2;
+        std::optional<Clip> clip = read_amc(amc, test_skeleton(), d2);
+        expect_consistent(amc, d2, clip.has_value());
+        if (clip) EXPECT_EQ(clip->values.size(), clip->frames * clip->channels);
+    }
 }
 
 }  // namespace
