@@ -69,11 +69,16 @@ function(interop_load_tests name file)
 endfunction()
 
 # Our FK against Blender's on one BVH file: interop.fk_vs_blender.<name>.
+# SOURCE and FIXTURE as above, for a written file.
 function(interop_fk_test name file)
-  cmake_parse_arguments(F "" "FIXTURE" "" ${ARGN})
+  cmake_parse_arguments(F "" "SOURCE;FIXTURE" "" ${ARGN})
   set(test interop.fk_vs_blender.${name})
+  set(source)
+  if(F_SOURCE)
+    set(source --source ${F_SOURCE})
+  endif()
   add_test(NAME ${test}
-    COMMAND ${driver} fk-vs-blender ${HAL_BLENDER} $<TARGET_FILE:hal_fk_dump> ${file} ${work}/fk.${name})
+    COMMAND ${driver} fk-vs-blender ${HAL_BLENDER} $<TARGET_FILE:hal_fk_dump> ${file} ${work}/fk.${name} ${source})
   set_tests_properties(${test} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 600)
   if(F_FIXTURE)
     set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED ${F_FIXTURE})
@@ -128,7 +133,7 @@ while(written_files)
   set_tests_properties(interop.convert.${name} PROPERTIES
     LABELS interop SKIP_RETURN_CODE 77 FIXTURES_SETUP "interop_files;interop_files.${name}")
   interop_load_tests(${name} ${output} SOURCE ${source} FIXTURE interop_files.${name})
-  interop_fk_test(written.${name} ${output} FIXTURE interop_files.${name})
+  interop_fk_test(written.${name} ${output} SOURCE ${source} FIXTURE interop_files.${name})
 endwhile()
 
 # ---- 3. the hand-written skeleton in the repository -------------------------

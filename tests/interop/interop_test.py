@@ -1,18 +1,19 @@
 #!/usr/bin/env python3
 """The steps of the interop tests that are more than one command.
 
-    interop_test.py fk-vs-blender BLENDER HAL_FK_DUMP IN.bvh WORKDIR [--every K]
+    interop_test.py fk-vs-blender BLENDER HAL_FK_DUMP IN.bvh WORKDIR [--every K] [--source F]
         Blender's joint positions (blender_positions.py) and ours
         (hal_fk_dump) for IN.bvh, written to WORKDIR/blender.csv and
         WORKDIR/hal.csv, then compared (compare_positions.py) against
-        1e-4 x the skeleton height that hal_fk_dump reports.
+        1e-4 x the skeleton height that hal_fk_dump reports. F: the corpus
+        file IN.bvh was written from.
     interop_test.py convert HAL IN OUT [ASF]
-        `HAL convert IN -o OUT [--asf ASF]`.
+        `HAL convert IN -o OUT [--asf ASF]`, after removing OUT.
     interop_test.py load SOURCE -- COMMAND...
         Runs COMMAND (a tool loading a file written from SOURCE).
 
-Each skips (exit status 77, with a message) when its corpus input (IN or
-SOURCE) is absent: the corpus is read from HAL_MOCAP_DIR, never copied.
+Each skips (exit status 77, with a message) when its corpus input (IN,
+SOURCE or F) is absent: the corpus is read from HAL_MOCAP_DIR, never copied.
 """
 import os
 import subprocess
@@ -41,15 +42,19 @@ def blender_command(blender, bvh, csv, every=1):
 
 
 def fk_vs_blender(args):
-    every = 1
+    every, source = 1, None
     if "--every" in args:
         i = args.index("--every")
         every = int(args[i + 1])
         del args[i:i + 2]
+    if "--source" in args:
+        i = args.index("--source")
+        source = args[i + 1]
+        del args[i:i + 2]
     if len(args) != 4:
-        sys.exit("usage: interop_test.py fk-vs-blender BLENDER HAL_FK_DUMP IN.bvh WORKDIR [--every K]")
+        sys.exit("usage: interop_test.py fk-vs-blender BLENDER HAL_FK_DUMP IN.bvh WORKDIR [--every K] [--source F]")
     blender, fk_dump, bvh, work = args
-    skip_if_absent(bvh)
+    skip_if_absent(source or bvh)
     os.makedirs(work, exist_ok=True)
     expected, actual = os.path.join(work, "blender.csv"), os.path.join(work, "hal.csv")
     for path in (expected, actual):
@@ -77,6 +82,9 @@ def convert(args):
     if len(args) not in (3, 4):
         sys.exit("usage: interop_test.py convert HAL IN OUT [ASF]")
     hal, source, output = args[:3]
+    # No file from an earlier run may stand in for this one's.
+    if os.path.exists(output):
+        os.remove(output)
     skip_if_absent(source)
     command = [hal, "convert", source, "-o", output]
     if len(args) == 4:

@@ -1,5 +1,6 @@
 #include "runtime/bvh.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -437,7 +438,7 @@ TEST(BvhErrors, AllMotionProblemsUpToTwenty) {
 TEST(BvhErrors, NestingDepthIsLimited) {
     auto nested = [](int depth) {
         std::string text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\n";
-        for (int i = 1; i < depth; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+        for (int i = 1; i < depth; ++i) text += fmt::format("JOINT j{}\n{{\nOFFSET 0 1 0\n", i);
         for (int i = 0; i < depth; ++i) text += "}\n";
         return text + "MOTION\nFrames: 0\nFrame Time: 1\n";
     };
@@ -693,7 +694,7 @@ TEST(BvhWrite, RoundTripOfAHandBuiltMotion) {
     m.skeleton.joints.resize(12);
     for (std::size_t i = 0; i < m.skeleton.joints.size(); ++i) {
         Joint& j = m.skeleton.joints[i];
-        j.name = "j" + std::to_string(i);
+        j.name = fmt::format("j{}", i);
         j.parent = i == 0 ? -1 : static_cast<int>((i - 1) / 2);  // a binary tree, breadth first
         j.rotation_order = all_rotation_orders()[i % 6];
         if (i == 0)
@@ -797,7 +798,10 @@ std::vector<ManifestRow> manifest_bvh_rows() {
 
 std::string channel_list(const Joint& j) {
     std::string s;
-    for (ChannelType t : j.channels) s += (s.empty() ? "" : " ") + std::string(bvh_name(t));
+    for (ChannelType t : j.channels) {
+        if (!s.empty()) s += ' ';
+        s += bvh_name(t);
+    }
     return s;
 }
 
