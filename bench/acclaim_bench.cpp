@@ -27,19 +27,20 @@ using hal::runtime::Skeleton;
 // 2 and 0 rotation dof (28 bone lines a frame besides the root, 62 channels).
 std::string generated_asf() {
     const char* dofs[] = {"rx ry rz", "rx", "rx rz", "ry", "ry rz", ""};
-    std::string s = ":version 1.10\n:name generated\n:units\n  mass 1.0\n  length 0.45\n  angle deg\n"
-                    ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n"
-                    ":bonedata\n";
+    std::string s =
+        ":version 1.10\n:name generated\n:units\n  mass 1.0\n  length 0.45\n  angle deg\n"
+        ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n"
+        ":bonedata\n";
     std::string hierarchy = ":hierarchy\n  begin\n    root";
     std::string links;
     for (int b = 0; b < 30; ++b) {
         std::string dof = dofs[b % 6];
         std::string pairs;
         for (std::size_t k = 0; k < (dof.size() + 1) / 3; ++k) pairs += k ? " (-90 90)" : "(-180.0 180.0)";
-        s += fmt::format("  begin\n    id {}\n    name bone{}\n    direction 0.34202 -0.939693 0\n"
-                         "    length 7.5\n    axis 0 0 {} XYZ\n{}  end\n",
-                         b + 1, b, b % 3 * 10,
-                         dof.empty() ? "" : fmt::format("    dof {}\n    limits {}\n", dof, pairs));
+        s += fmt::format(
+            "  begin\n    id {}\n    name bone{}\n    direction 0.34202 -0.939693 0\n"
+            "    length 7.5\n    axis 0 0 {} XYZ\n{}  end\n",
+            b + 1, b, b % 3 * 10, dof.empty() ? "" : fmt::format("    dof {}\n    limits {}\n", dof, pairs));
         if (b % 5 == 0) hierarchy += fmt::format(" bone{}", b);
         else links += fmt::format("    bone{} bone{}\n", b - 1, b);
     }
@@ -74,7 +75,8 @@ std::string generated_amc(std::size_t target_bytes) {
             s += joint.name;
             for (std::size_t c = 0; c < joint.channels.size(); ++c) {
                 double v = value(rng);
-                if (c == 1 && joint.channels.size() == 2) fmt::format_to(std::back_inserter(s), " {:.5f}e-015", v / 100);
+                if (c == 1 && joint.channels.size() == 2)
+                    fmt::format_to(std::back_inserter(s), " {:.5f}e-015", v / 100);
                 else fmt::format_to(std::back_inserter(s), " {:.6g}", v);
             }
             s += '\n';

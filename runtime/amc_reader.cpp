@@ -45,15 +45,14 @@ struct Bone {
 
 class AmcReader {
 public:
-    AmcReader(const SourceFile& file, const Skeleton& skeleton, Diagnostics& diagnostics,
-              const AmcReadOptions& options)
+    AmcReader(const SourceFile& file, const Skeleton& skeleton, Diagnostics& diagnostics, const AmcReadOptions& options)
         : file_(file), skeleton_(skeleton), diag_(diagnostics), options_(options) {
         std::vector<std::size_t> offsets = skeleton.channel_offsets();
         bones_.reserve(skeleton.joints.size());
         for (std::size_t i = 0; i < skeleton.joints.size(); ++i) {
             const Joint& j = skeleton.joints[i];
-            bones_.push_back({j.name, static_cast<std::uint32_t>(j.channels.size()),
-                              static_cast<std::uint32_t>(offsets[i])});
+            bones_.push_back(
+                {j.name, static_cast<std::uint32_t>(j.channels.size()), static_cast<std::uint32_t>(offsets[i])});
             by_name_.emplace(j.name, static_cast<int>(i));
             if (!j.channels.empty()) ++required_;
         }
@@ -83,8 +82,7 @@ public:
                 if (!before_first_reported_) {
                     std::string_view word = word_at(p_);
                     error("E309", word, fmt::format("expected a frame number, found '{}'", word))
-                        .notes.push_back({"a frame starts with a line holding only its number, from 1",
-                                          std::nullopt});
+                        .notes.push_back({"a frame starts with a line holding only its number, from 1", std::nullopt});
                     before_first_reported_ = true;
                 }
                 skip_line();
@@ -274,8 +272,7 @@ private:
                   fmt::format("last frame {} is incomplete: no line for bone '{}'{}", frame_number_, first, more))
                 .notes.push_back({"the file may be truncated", std::nullopt});
         else
-            error("E306", frame_word_,
-                  fmt::format("frame {} has no line for bone '{}'{}", frame_number_, first, more))
+            error("E306", frame_word_, fmt::format("frame {} has no line for bone '{}'{}", frame_number_, first, more))
                 .notes.push_back({"every bone with dof has one line in every frame", std::nullopt});
     }
 
@@ -317,7 +314,8 @@ private:
         }
         if (seen_[index] == serial_) {
             error("E305", name, fmt::format("bone '{}' given twice in frame {}", name, frame_number_))
-                .notes.push_back({"first given here", Span{seen_at_[index], seen_at_[index] + static_cast<std::uint32_t>(name.size())}});
+                .notes.push_back({"first given here",
+                                  Span{seen_at_[index], seen_at_[index] + static_cast<std::uint32_t>(name.size())}});
             skip_line();
             return;
         }
@@ -334,8 +332,8 @@ private:
             while (p_ < end_ && is_blank(*p_)) ++p_;
             if (p_ == end_) {  // the file ends inside the line
                 error("E307", rest_of_line(name_begin),
-                      fmt::format("the file ends inside frame {}: bone '{}' has {} of {}", frame_number_, name,
-                                  i, plural(bone.count, "value", "values")))
+                      fmt::format("the file ends inside frame {}: bone '{}' has {} of {}", frame_number_, name, i,
+                                  plural(bone.count, "value", "values")))
                     .notes.push_back({"the file may be truncated", std::nullopt});
                 return;
             }

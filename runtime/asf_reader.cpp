@@ -247,10 +247,9 @@ private:
             return;
         }
         if (s == Section::root) root_keyword_ = keyword;
-        bool free_text = s == Section::version || s == Section::name || s == Section::documentation ||
-                         s == Section::skin;
-        if (!free_text && w.size() > 1)
-            error("E224", w[1], fmt::format("unexpected '{}' after '{}'", w[1], keyword));
+        bool free_text =
+            s == Section::version || s == Section::name || s == Section::documentation || s == Section::skin;
+        if (!free_text && w.size() > 1) error("E224", w[1], fmt::format("unexpected '{}' after '{}'", w[1], keyword));
     }
 
     void finish_section() {
@@ -283,8 +282,7 @@ private:
         if (w.size() - 1 == n) return true;
         std::string_view where = w.size() - 1 > n ? w[n + 1] : w[0];
         Diagnostic& d = error("E202", where,
-                              fmt::format("'{}' takes {}, found {}", w[0], plural(n, "value", "values"),
-                                          w.size() - 1));
+                              fmt::format("'{}' takes {}, found {}", w[0], plural(n, "value", "values"), w.size() - 1));
         if (example) d.notes.push_back({example, std::nullopt});
         return false;
     }
@@ -382,8 +380,7 @@ private:
 
     void finish_root() {
         for (std::string_view field : {"order", "axis"})
-            if (!root_fields_.count(field))
-                error("E204", root_keyword_, fmt::format("':root' has no '{}'", field));
+            if (!root_fields_.count(field)) error("E204", root_keyword_, fmt::format("':root' has no '{}'", field));
     }
 
     // ---- :bonedata ------------------------------------------------------------
@@ -497,8 +494,7 @@ private:
             b.dof_ok = false;
             if (name == "l" || name == "L") {
                 error("E208", name, "dof 'l' (bone stretch) is not supported")
-                    .notes.push_back({"hal reads rotation (rx ry rz) and translation (tx ty tz) dof",
-                                      std::nullopt});
+                    .notes.push_back({"hal reads rotation (rx ry rz) and translation (tx ty tz) dof", std::nullopt});
             } else {
                 error("E207", name, fmt::format("unknown dof '{}'", name))
                     .notes.push_back({"dof names are rx ry rz tx ty tz", std::nullopt});
@@ -580,8 +576,7 @@ private:
         if (b.name.empty()) return;  // a bad 'name' line, reported
         std::string_view where = b.name;
         for (std::string_view field : {"direction", "length", "axis"})
-            if (!b.fields.count(field))
-                error("E204", where, fmt::format("bone '{}' has no '{}'", b.name, field));
+            if (!b.fields.count(field)) error("E204", where, fmt::format("bone '{}' has no '{}'", b.name, field));
         if (b.has_limits && b.limits_ok && b.dof_ok && b.limits.size() != b.dof.size())
             error("E210", b.limits_word,
                   fmt::format("bone '{}' has {} dof but {}", b.name, b.dof.size(),
@@ -648,8 +643,8 @@ private:
             undefined = true;
             if (unreadable_name_) return false;
             error("E215", name, fmt::format("bone '{}' is not defined", name))
-                .notes.push_back({"every bone in ':hierarchy' needs a 'begin' ... 'end' block in ':bonedata'",
-                                  std::nullopt});
+                .notes.push_back(
+                    {"every bone in ':hierarchy' needs a 'begin' ... 'end' block in ':bonedata'", std::nullopt});
             return false;
         };
         for (const HierarchyLine& line : hierarchy_) {
@@ -692,8 +687,7 @@ private:
         std::vector<int> state(bones_.size(), 0);  // 0 unvisited, 1 on the current path, 2 done
         for (std::size_t i = 0; i < bones_.size(); ++i) {
             const BoneDraft& b = bones_[i];
-            if (reached[i] || b.name.empty() || b.name == "root" || index.at(b.name) != static_cast<int>(i))
-                continue;
+            if (reached[i] || b.name.empty() || b.name == "root" || index.at(b.name) != static_cast<int>(i)) continue;
             if (parent[i] == none) {
                 if (has_hierarchy && !undefined)
                     error("E218", b.name, fmt::format("bone '{}' is not in ':hierarchy'", b.name));

@@ -23,7 +23,6 @@ namespace hal::runtime {
 namespace {
 
 constexpr std::size_t max_errors = 20;
-constexpr int max_depth = 1000;  // joints are read recursively
 
 constexpr std::string_view channel_names_note =
     "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation";
@@ -216,7 +215,7 @@ private:
         t = next();
         if (t.is("MOTION")) fail("E107", t.span(), "empty hierarchy: no ROOT before 'MOTION'");
         if (!t.is("ROOT")) expected("'ROOT'", t);
-        read_joint(t, -1);
+        read_hierarchy(t);
         t = next();
         if (t.eof()) fail("E115", t.span(), "unexpected end of file: no MOTION section");
         if (t.is("ROOT"))
@@ -286,9 +285,20 @@ private:
         joint.rotation_order.axes = {rotations[0], rotations[1], rotations[2]};
     }
 
-    // ROOT or JOINT `keyword`, its name, and its block.
-    void read_joint(const Token& keyword, int parent, int depth = 1) {
-        if (depth > max_depth) fail("E108", keyword.span(), fmt::format("joints nested more than {} deep", max_depth));
+    // A joint whose block is open: its index, name and '{'.
+    struct OpenJoint {
+        int index;
+        Token name;
+        Span open;
+        std::optional<Span> end_site;
+    };
+
+    Note opened_here(const OpenJoint& j) const {
+        return {fmt::format("joint {} opened here", quoted(j.name.text)), j.open};
+    }
+
+    // ROOT or JOINT `keyword`, its name, '{', OFFSET and CHANNELS.
+    OpenJoint begin_joint(const Token& keyword, int parent) {
         Token name = name_after(keyword);
         auto [it, inserted] = names_.try_emplace(name.text, name.span());
         if (!inserted)
@@ -308,35 +318,44 @@ private:
             joint.rotation_order.axes = {Axis::X, Axis::Y, Axis::Z};
             motion_.skeleton.joints.push_back(std::move(joint));
         }
-        std::string owner = fmt::format("joint {}", quoted(name.text));
-        Eigen::Vector3d offset = read_offset(owner);
+        Eigen::Vector3d offset = read_offset(fmt::format("joint {}", quoted(name.text)));
         motion_.skeleton.joints[index].offset = offset;
         if (peek().is("CHANNELS")) read_channels(motion_.skeleton.joints[index]);
+        return {index, name, open.span(), std::nullopt};
+    }
 
-        Note opened{fmt::format("joint {} opened here", quoted(name.text)), open.span()};
-        std::optional<Span> end_site;
-        for (;;) {
+    // The root's block and every block in it, with a stack of the open joints
+    // (no recursion: a hierarchy may nest as deep as it likes).
+    void read_hierarchy(const Token& root) {
+        std::vector<OpenJoint> open;
+        open.push_back(begin_joint(root, -1));
+        while (!open.empty()) {
             Token t = next();
+            OpenJoint& top = open.back();
             if (t.eof())
-                fail("E115", t.span(), fmt::format("unexpected end of file: joint {} is not closed", quoted(name.text)),
-                     opened);
-            if (t.text == "}") return;
-            if (t.is("JOINT")) {
-                read_joint(t, index, depth + 1);
+                fail("E115", t.span(),
+                     fmt::format("unexpected end of file: joint {} is not closed", quoted(top.name.text)),
+                     opened_here(top));
+            if (t.text == "}") {
+                open.pop_back();
+            } else if (t.is("JOINT")) {
+                int parent = top.index;
+                open.push_back(begin_joint(t, parent));
             } else if (t.is("End")) {
                 Token site = next();
                 if (!site.is("Site")) expected("'Site' after 'End'", site);
-                if (end_site)
-                    fail("E101", t.span(), fmt::format("a second 'End Site' in joint {}", quoted(name.text)),
-                         {"first End Site here", *end_site});
-                end_site = Span{t.begin, site.end()};
-                read_end_site(index);
+                if (top.end_site)
+                    fail("E101", t.span(), fmt::format("a second 'End Site' in joint {}", quoted(top.name.text)),
+                         {"first End Site here", *top.end_site});
+                top.end_site = Span{t.begin, site.end()};
+                read_end_site(top.index);
             } else if (t.is("MOTION") || t.is("ROOT")) {
-                fail("E102", t.span(), fmt::format("missing '}}' closing joint {}", quoted(name.text)), opened);
+                fail("E102", t.span(), fmt::format("missing '}}' closing joint {}", quoted(top.name.text)),
+                     opened_here(top));
             } else if (t.is("OFFSET") || t.is("CHANNELS")) {
                 fail("E101", t.span(),
                      fmt::format("unexpected {}: joint {} has one OFFSET then one CHANNELS line, before its children",
-                                 quoted(t.text), quoted(name.text)));
+                                 quoted(t.text), quoted(top.name.text)));
             } else {
                 expected("'JOINT', 'End Site' or '}'", t);
             }

@@ -61,12 +61,14 @@ add_test(NAME docs.diagnostics_examples
 
 # ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
 # agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by
-# default when blender, assimp and node are all installed (decided at the
-# first configure of a build directory); ON requires them and npm.
+# default when blender, assimp, node and three.js are all installed (decided
+# at the first configure of a build directory); ON requires them.
 find_program(HAL_BLENDER blender DOC "Blender, for the interop tests")
 find_program(HAL_ASSIMP assimp DOC "Assimp's command-line tool, for the interop tests")
 find_program(HAL_NODE node DOC "Node.js, for the interop tests (three.js)")
-if(HAL_BLENDER AND HAL_ASSIMP AND HAL_NODE)
+set(HAL_NODE_MODULES "$ENV{HOME}/.cache/hal/node/node_modules" CACHE PATH
+    "node_modules holding three.js for the interop tests (.ci/install-deps puts it there)")
+if(HAL_BLENDER AND HAL_ASSIMP AND HAL_NODE AND EXISTS ${HAL_NODE_MODULES}/three/package.json)
   set(interop_default ON)
 else()
   set(interop_default OFF)

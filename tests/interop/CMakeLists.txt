@@ -2,7 +2,7 @@
 # load with no error or warning in Blender, three.js's BVHLoader and Assimp,
 # and our forward kinematics agrees with Blender's on real corpus files.
 # Added by tests/CMakeLists.txt when HAL_INTEROP is ON.
-foreach(tool blender assimp node npm)
+foreach(tool blender assimp node)
   string(TOUPPER ${tool} var)
   find_program(HAL_${var} ${tool})
   if(NOT HAL_${var})
@@ -12,26 +12,13 @@ foreach(tool blender assimp node npm)
 endforeach()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# three.js, installed into the build tree at configure time (never committed):
-# the tests then never need the network, and a registry that cannot be reached
-# fails here, next to the other interop requirements, not in a test. npm runs
-# again only when the installed version is not the pinned one.
-set(HAL_THREE_VERSION 0.187.0)
-set(node_dir ${CMAKE_BINARY_DIR}/node)
-set(three_installed "")
-if(EXISTS ${node_dir}/node_modules/three/package.json)
-  file(READ ${node_dir}/node_modules/three/package.json three_json)
-  string(JSON three_installed ERROR_VARIABLE three_json_error GET "${three_json}" version)
-endif()
-if(NOT three_installed STREQUAL HAL_THREE_VERSION)
-  message(STATUS "Interop tests: npm install three@${HAL_THREE_VERSION} into ${node_dir}")
-  execute_process(
-    COMMAND ${HAL_NPM} install --no-audit --no-fund --prefix ${node_dir} three@${HAL_THREE_VERSION}
-    RESULT_VARIABLE npm_status OUTPUT_VARIABLE npm_output ERROR_VARIABLE npm_output)
-  if(NOT npm_status EQUAL 0 OR NOT EXISTS ${node_dir}/node_modules/three/examples/jsm/loaders/BVHLoader.js)
-    message(FATAL_ERROR "Interop tests: 'npm install three@${HAL_THREE_VERSION}' failed (status ${npm_status}):\n"
-                        "${npm_output}\nConfigure with -DHAL_INTEROP=OFF to build without the interop tests.")
-  endif()
+# three.js is installed by .ci/install-deps from the npm registry (like the
+# Debian packages, never during the build, never committed) into
+# HAL_NODE_MODULES; the version pinned there is the one the docs quote.
+set(node_modules ${HAL_NODE_MODULES})
+if(NOT EXISTS ${node_modules}/three/examples/jsm/loaders/BVHLoader.js)
+  message(FATAL_ERROR "HAL_INTEROP is ON but three.js is not in ${node_modules}: run 'bash .ci/install-deps' "
+                      "(or set -DHAL_NODE_MODULES=...), or configure with -DHAL_INTEROP=OFF")
 endif()
 
 add_executable(hal_fk_dump fk_dump.cpp)
@@ -61,7 +48,7 @@ function(interop_load_tests name file)
       add_test(NAME ${test} COMMAND ${${tool}})
     endif()
     set_tests_properties(${test} PROPERTIES LABELS interop SKIP_RETURN_CODE 77 TIMEOUT 300
-                         ENVIRONMENT "NODE_PATH=${node_dir}/node_modules")
+                         ENVIRONMENT "NODE_PATH=${node_modules}")
     if(L_FIXTURE)
       set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED ${L_FIXTURE})
     endif()
@@ -106,17 +93,12 @@ endwhile()
 # One setup test per file, interop.convert.<name>, writes written/<name>.bvh
 # (fixtures interop_files, all of them, and interop_files.<name>); the loads
 # and our FK against Blender's on that file need interop_files.<name>.
-#
-# Not the Bandai files: `hal convert` refuses them (exit 1, "joint 'Hips'
-# has a moving Xposition channel, which BVH can carry only on the root"):
-# the writer's profile has position channels on the root only, and their
-# root joint_Root never moves while its only child Hips carries the motion.
+# (The Bandai files lose their placeholder root joint_Root on the way: see
+# to_bvh_profile in runtime/bvh.hpp. The FK comparison matches joints by name.)
 set(list ${corpus_bvh})
 while(list)
   list(POP_FRONT list name path)
-  if(NOT name MATCHES "^bandai_")
-    list(APPEND written_files ${name} ${mocap}/${path} NONE)
-  endif()
+  list(APPEND written_files ${name} ${mocap}/${path} NONE)
 endwhile()
 set(list ${corpus_amc})
 while(list)

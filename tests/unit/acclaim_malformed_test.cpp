@@ -65,9 +65,7 @@ TEST(AcclaimMalformed, EveryAsfGivesItsExpectedDiagnostics) {
     EXPECT_GE(cases, 12u);
 }
 
-TEST(AcclaimMalformed, GoodAsfIsValid) {
-    EXPECT_TRUE(read_skeleton(fs::path(HAL_FORMATS_DIR) / "good.asf"));
-}
+TEST(AcclaimMalformed, GoodAsfIsValid) { EXPECT_TRUE(read_skeleton(fs::path(HAL_FORMATS_DIR) / "good.asf")); }
 
 TEST(AcclaimMalformed, EveryAmcGivesItsExpectedDiagnostics) {
     std::size_t cases = 0;

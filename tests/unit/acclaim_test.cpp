@@ -137,8 +137,8 @@ TEST(AsfReader, BuildsTheSkeleton) {
 
     const Joint& root = s.joints[0];
     EXPECT_EQ(root.offset, Eigen::Vector3d(1, 2, 3));
-    EXPECT_EQ(root.channels, (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Xrotation,
-                                             C::Yrotation, C::Zrotation}));
+    EXPECT_EQ(root.channels,
+              (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Xrotation, C::Yrotation, C::Zrotation}));
     EXPECT_EQ(root.rotation_order, (RotationOrder{{A::Z, A::Y, A::X}}));
     EXPECT_EQ(root.pre, Eigen::Matrix3d::Identity());
     EXPECT_FALSE(root.end_site);
@@ -150,8 +150,8 @@ TEST(AsfReader, BuildsTheSkeleton) {
     EXPECT_EQ(lowerback.rotation_order, (RotationOrder{{A::X, A::Y, A::Z}}));  // written ZYX
     // axis 10 20 30 ZYX: 10 about Z applied first, then 20 about Y, 30 about X:
     // C = Rx(30)·Ry(20)·Rz(10)
-    expect_matrix(lowerback.pre, rows({0.9254165783983234, -0.16317591116653482, 0.3420201433256687,
-                                       0.3187957775971678, 0.823172944645501, -0.46984631039295416,
+    expect_matrix(lowerback.pre, rows({0.9254165783983234, -0.16317591116653482, 0.3420201433256687,    //
+                                       0.3187957775971678, 0.823172944645501, -0.46984631039295416,     //
                                        -0.20487412870286215, 0.5438381424823255, 0.8137976813493738}));
     EXPECT_FALSE(lowerback.end_site);  // it has a child
     ASSERT_TRUE(lowerback.asf);
@@ -185,17 +185,16 @@ TEST(AsfReader, BuildsTheSkeleton) {
     EXPECT_EQ(lfemur.asf->axis, Eigen::Vector3d(0, 0, 20));
     EXPECT_EQ(lfemur.asf->axis_order, "XYZ");
     EXPECT_EQ(lfemur.asf->dof, lfemur.channels);
-    EXPECT_EQ(lfemur.asf->limits,
-              (std::vector<std::pair<double, double>>{{-160, 20}, {-inf, inf}, {-60, 70}}));
+    EXPECT_EQ(lfemur.asf->limits, (std::vector<std::pair<double, double>>{{-160, 20}, {-inf, inf}, {-60, 70}}));
 
     const Joint& ltibia = s.joints[4];
     EXPECT_EQ(ltibia.parent, 3);
-    EXPECT_EQ(ltibia.offset, Eigen::Vector3d(0, -7.5, 0));  // lfemur's length · direction
+    EXPECT_EQ(ltibia.offset, Eigen::Vector3d(0, -7.5, 0));                     // lfemur's length · direction
     EXPECT_EQ(ltibia.channels, (std::vector<C>{C::Zrotation, C::Xrotation}));  // as written
-    EXPECT_EQ(ltibia.rotation_order, (RotationOrder{{A::Z, A::Y, A::X}}));    // from the axis
+    EXPECT_EQ(ltibia.rotation_order, (RotationOrder{{A::Z, A::Y, A::X}}));     // from the axis
     // axis 10 20 30 XYZ: C = Rz(30)·Ry(20)·Rx(10)
-    expect_matrix(ltibia.pre, rows({0.8137976813493738, -0.44096961052988237, 0.37852230636979245,
-                                    0.46984631039295416, 0.8825641192593856, 0.01802831123629725,
+    expect_matrix(ltibia.pre, rows({0.8137976813493738, -0.44096961052988237, 0.37852230636979245,  //
+                                    0.46984631039295416, 0.8825641192593856, 0.01802831123629725,   //
                                     -0.3420201433256687, 0.16317591116653482, 0.9254165783983234}));
     ASSERT_TRUE(ltibia.end_site);
     EXPECT_EQ(*ltibia.end_site, Eigen::Vector3d(0, -7, 0));
@@ -234,11 +233,12 @@ TEST(AsfReader, ForwardKinematicsFollowsTheAcclaimConvention) {
 }
 
 TEST(AsfReader, RadiansBecomeDegrees) {
-    Asf a(":units\n  angle rad\n  length 1\n"
-          ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 1.5707963267948966\n"
-          ":bonedata\n  begin\n    name b\n    direction 1 0 0\n    length 2\n"
-          "    axis 0 0 0.3490658503988659 XYZ\n    dof rx tz\n    limits (-1 0.5) (-3 4)\n  end\n"
-          ":hierarchy\n  begin\n    root b\n  end\n");
+    Asf a(
+        ":units\n  angle rad\n  length 1\n"
+        ":root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 1.5707963267948966\n"
+        ":bonedata\n  begin\n    name b\n    direction 1 0 0\n    length 2\n"
+        "    axis 0 0 0.3490658503988659 XYZ\n    dof rx tz\n    limits (-1 0.5) (-3 4)\n  end\n"
+        ":hierarchy\n  begin\n    root b\n  end\n");
     ASSERT_TRUE(a.skeleton) << testing::PrintToString(a.codes());
     const Skeleton& s = *a.skeleton;
     EXPECT_DOUBLE_EQ(s.metres_per_unit, 0.0254);
@@ -258,7 +258,9 @@ TEST(AsfReader, AcceptsCrlfMixedLineEndingsAndLatin1) {
         if (c == '\n' && (crlf = !crlf)) text += '\r';
         text += c;
     }
-    text.replace(text.find("free text"), 4, "fr\xfc" "e");  // a Latin-1 byte in the documentation
+    text.replace(text.find("free text"), 4,
+                 "fr\xfc"
+                 "e");  // a Latin-1 byte in the documentation
     Asf a(text);
     ASSERT_TRUE(a.skeleton) << testing::PrintToString(a.codes());
     EXPECT_EQ(a.skeleton->joints.size(), 5u);
@@ -266,20 +268,21 @@ TEST(AsfReader, AcceptsCrlfMixedLineEndingsAndLatin1) {
 }
 
 TEST(AsfReader, OrdersJointsDepthFirst) {
-    Asf a(":root\n  order RX RY RZ TX TY TZ\n  axis ZXY\n"
-          ":bonedata\n"
-          "  begin\n name c\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
-          "  begin\n name b\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
-          "  begin\n name a\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
-          "  begin\n name d\n direction 0 0 1\n length 3\n axis 0 0 0 XYZ\n end\n"
-          ":hierarchy\n  begin\n    root a d\n    a b\n    b c\n  end\n");
+    Asf a(
+        ":root\n  order RX RY RZ TX TY TZ\n  axis ZXY\n"
+        ":bonedata\n"
+        "  begin\n name c\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
+        "  begin\n name b\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
+        "  begin\n name a\n direction 1 0 0\n length 1\n axis 0 0 0 XYZ\n end\n"
+        "  begin\n name d\n direction 0 0 1\n length 3\n axis 0 0 0 XYZ\n end\n"
+        ":hierarchy\n  begin\n    root a d\n    a b\n    b c\n  end\n");
     ASSERT_TRUE(a.skeleton) << testing::PrintToString(a.codes());
     std::vector<std::string> names;
     for (const Joint& j : a.skeleton->joints) names.push_back(j.name);
     EXPECT_EQ(names, (std::vector<std::string>{"root", "a", "b", "c", "d"}));
     const Joint& root = a.skeleton->joints[0];
-    EXPECT_EQ(root.channels, (std::vector<C>{C::Xrotation, C::Yrotation, C::Zrotation, C::Xposition,
-                                             C::Yposition, C::Zposition}));
+    EXPECT_EQ(root.channels,
+              (std::vector<C>{C::Xrotation, C::Yrotation, C::Zrotation, C::Xposition, C::Yposition, C::Zposition}));
     EXPECT_EQ(root.rotation_order, (RotationOrder{{A::Y, A::X, A::Z}}));
     EXPECT_EQ(a.skeleton->asf_root_order, "RX RY RZ TX TY TZ");
     EXPECT_EQ(a.skeleton->asf_root_axis, "ZXY");
@@ -290,8 +293,7 @@ TEST(AsfReader, OrdersJointsDepthFirst) {
 // ---- ASF diagnostics --------------------------------------------------------
 
 // Lines 1-6; a bone block follows on line 7.
-const std::string asf_head =
-    ":units\n  length 0.45\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n:bonedata\n";
+const std::string asf_head = ":units\n  length 0.45\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n:bonedata\n";
 const std::string asf_tail = ":hierarchy\n  begin\n    root a\n  end\n";
 
 // A bone block "begin / name a / direction / length / axis / ... / end".
@@ -307,10 +309,11 @@ TEST(AsfDiagnostics, UnknownSection) {  // E200
 }
 
 TEST(AsfDiagnostics, BadNumber) {  // E201
-    Asf a(":units\n  length 0.4x\n:root\n  order TX\n  axis XYZ\n  position 0 inf 0\n"
-          ":bonedata\n  begin\n    id 1.5\n    name a\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n"
-          "    dof rx\n    limits (nan 1)\n  end\n" +
-          asf_tail);
+    Asf a(
+        ":units\n  length 0.4x\n:root\n  order TX\n  axis XYZ\n  position 0 inf 0\n"
+        ":bonedata\n  begin\n    id 1.5\n    name a\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n"
+        "    dof rx\n    limits (nan 1)\n  end\n" +
+        asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"2:10 E201", "6:14 E201", "9:8 E201", "15:13 E201"}));
     EXPECT_EQ(a.message(0), "bad number '0.4x'");
     EXPECT_EQ(a.message(1), "bad number 'inf'");
@@ -320,8 +323,7 @@ TEST(AsfDiagnostics, BadNumber) {  // E201
 }
 
 TEST(AsfDiagnostics, WrongValueCount) {  // E202
-    Asf a(asf_head +
-          "  begin\n    name a b\n    direction 0 1\n    length 1\n    axis 0 0 0\n    dof\n  end\n" +
+    Asf a(asf_head + "  begin\n    name a b\n    direction 0 1\n    length 1\n    axis 0 0 0\n    dof\n  end\n" +
           asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"8:12 E202", "9:5 E202", "11:5 E202", "12:5 E202"}));
     EXPECT_EQ(a.message(0), "'name' takes 1 value, found 2");
@@ -340,9 +342,10 @@ TEST(AsfDiagnostics, UnknownField) {  // E203
 }
 
 TEST(AsfDiagnostics, MissingField) {  // E204
-    Asf a(":root\n  order TX\n:bonedata\n  begin\n    direction 0 1 0\n  end\n"
-          "  begin\n    name a\n    axis 0 0 0 XYZ\n  end\n" +
-          asf_tail);
+    Asf a(
+        ":root\n  order TX\n:bonedata\n  begin\n    direction 0 1 0\n  end\n"
+        "  begin\n    name a\n    axis 0 0 0 XYZ\n  end\n" +
+        asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"1:1 E204", "4:3 E204", "8:10 E204", "8:10 E204"}));
     EXPECT_EQ(a.message(0), "':root' has no 'axis'");
     EXPECT_EQ(a.message(1), "bone has no 'name'");
@@ -358,9 +361,10 @@ TEST(AsfDiagnostics, DuplicateField) {  // E205
 }
 
 TEST(AsfDiagnostics, BadAxisOrder) {  // E206
-    Asf a(":root\n  order TX\n  axis XXY\n:bonedata\n"
-          "  begin\n    name a\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XY\n  end\n" +
-          asf_tail);
+    Asf a(
+        ":root\n  order TX\n  axis XXY\n:bonedata\n"
+        "  begin\n    name a\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XY\n  end\n" +
+        asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"3:8 E206", "9:16 E206"}));
     EXPECT_EQ(a.message(0), "bad axis order 'XXY'");
     EXPECT_EQ(a.message(1), "bad axis order 'XY'");
@@ -439,8 +443,7 @@ TEST(AsfDiagnostics, UndefinedBoneInHierarchy) {  // E215, and no E218 for the t
 }
 
 TEST(AsfDiagnostics, TwoParents) {  // E216
-    Asf a(asf_head + bone_a() +
-          "  begin\n    name b\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n" +
+    Asf a(asf_head + bone_a() + "  begin\n    name b\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n" +
           ":hierarchy\n  begin\n    root a b\n    a b root\n  end\n");
     EXPECT_EQ(a.codes(), (Codes{"22:7 E216", "22:9 E216"}));
     EXPECT_EQ(a.message(0), "bone 'b' has two parents");
@@ -450,16 +453,16 @@ TEST(AsfDiagnostics, TwoParents) {  // E216
 TEST(AsfDiagnostics, Cycle) {  // E217
     std::string bones;
     for (const char* n : {"a", "b", "c", "d"})
-        bones += std::string("  begin\n    name ") + n +
-                 "\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n";
+        bones +=
+            std::string("  begin\n    name ") + n + "\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n";
     Asf a(asf_head + bones + ":hierarchy\n  begin\n    root a\n    b c\n    c d\n    d b\n  end\n");
     EXPECT_EQ(a.codes(), (Codes{"36:7 E217"}));
     EXPECT_EQ(a.message(0), "cycle in ':hierarchy': b -> c -> d -> b");
 }
 
 TEST(AsfDiagnostics, BoneNotInHierarchy) {  // E218
-    Asf a(asf_head + bone_a() +
-          "  begin\n    name b\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n" + asf_tail);
+    Asf a(asf_head + bone_a() + "  begin\n    name b\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n" +
+          asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"14:10 E218"}));
     EXPECT_EQ(a.message(0), "bone 'b' is not in ':hierarchy'");
 }
@@ -492,8 +495,7 @@ TEST(AsfDiagnostics, RootIsReserved) {  // E222
 }
 
 TEST(AsfDiagnostics, NegativeLength) {  // E223
-    Asf a(asf_head + "  begin\n    name a\n    direction 0 1 0\n    length -1\n    axis 0 0 0 XYZ\n  end\n" +
-          asf_tail);
+    Asf a(asf_head + "  begin\n    name a\n    direction 0 1 0\n    length -1\n    axis 0 0 0 XYZ\n  end\n" + asf_tail);
     EXPECT_EQ(a.codes(), (Codes{"10:12 E223"}));
     EXPECT_EQ(a.message(0), "bone length must not be negative");
 }
@@ -545,8 +547,8 @@ const std::string motion_text =
 
 const std::vector<double> motion_values = {
     // root (6), head (ry tx), lfemur (rx ry rz), ltibia (rz rx)
-    1, 2, 3, 10, 20, 30, 6, 7, 1.5, -2.25, 0.3, 4, 5,
-    11, 12, 13, -3.22404e-15, 100, 30, 16, 17, 11, 12, 13, 14, 15,
+    1,  2,  3,  10, 20,           30,  6,  7,  1.5, -2.25, 0.3, 4,  5,   // frame 1
+    11, 12, 13, -3.22404e-15, 100, 30, 16, 17, 11,  12,    13,  14, 15,  // frame 2
 };
 
 TEST(AmcReader, ReadsValuesInSkeletonChannelOrder) {
@@ -715,8 +717,8 @@ TEST(AmcWriter, WritesTheDocumentedText) {
     Clip clip;
     clip.frames = 2;
     clip.channels = 13;
-    clip.values = {1, 2, 3, 10.5, -20.25, 30, 6, -1e-7, 1.0000004, 123.4567894, -0.0, 4, 5,
-                   0.1, 0.125, -3, 1e-6, 2.5e-7, 1e6, 16, 17, 11, 12, 13, 14, 15};
+    clip.values = {1,   2,     3,  10.5, -20.25, 30,  6,  -1e-7, 1.0000004, 123.4567894, -0.0, 4,  5,
+                   0.1, 0.125, -3, 1e-6, 2.5e-7, 1e6, 16, 17,    11,        12,          13,   14, 15};
     EXPECT_EQ(write_amc(test_skeleton(), clip),
               "#!OML:ASF\n:FULLY-SPECIFIED\n:DEGREES\n"
               "1\n"

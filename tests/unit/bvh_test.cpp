@@ -435,18 +435,21 @@ TEST(BvhErrors, AllMotionProblemsUpToTwenty) {
     EXPECT_TRUE(d20.items()[19].notes.empty());
 }
 
-TEST(BvhErrors, NestingDepthIsLimited) {
-    auto nested = [](int depth) {
-        std::string text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\n";
-        for (int i = 1; i < depth; ++i) text += fmt::format("JOINT j{}\n{{\nOFFSET 0 1 0\n", i);
-        for (int i = 0; i < depth; ++i) text += "}\n";
-        return text + "MOTION\nFrames: 0\nFrame Time: 1\n";
-    };
-    auto m = read(nested(1000));
+TEST(BvhRead, AnyNestingDepth) {
+    // read without recursion: no depth limit, even under the sanitizers
+    const int depth = 100000;
+    std::string text = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\n";
+    for (int i = 1; i < depth; ++i) text += fmt::format("JOINT j{}\n{{\nOFFSET 0 1 0\n", i);
+    text += "End Site\n{\nOFFSET 0 2 0\n}\n";
+    for (int i = 0; i < depth; ++i) text += "}\n";
+    text += "MOTION\nFrames: 0\nFrame Time: 1\n";
+    auto m = read(text);
     ASSERT_TRUE(m);
-    EXPECT_EQ(m->skeleton.joints.size(), 1000u);
-    EXPECT_EQ(m->skeleton.joints.back().parent, 998);
-    EXPECT_EQ(errors(nested(1001)), Strings{"3002:1 E108 joints nested more than 1000 deep"});
+    ASSERT_EQ(m->skeleton.joints.size(), static_cast<std::size_t>(depth));
+    EXPECT_EQ(m->skeleton.joints.back().parent, depth - 2);
+    EXPECT_EQ(m->skeleton.joints.back().end_site, Eigen::Vector3d(0, 2, 0));
+    EXPECT_EQ(bvh_profile_problem(m->skeleton), "the root 'r' does not have the channels Xposition Yposition "
+                                                "Zposition and three rotations in its rotation order");
 }
 
 TEST(BvhErrors, NotesPointAtTheFirstDefinition) {
