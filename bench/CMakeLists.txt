@@ -5,8 +5,9 @@ add_executable(hal_bench_front_end front_end_bench.cpp)
 target_link_libraries(hal_bench_front_end PRIVATE hal_grammar benchmark::benchmark)
 
 # BVH and AMC reading and writing: generated ~20 MB files and the largest
-# corpus BVH and AMC (MB/s).
-add_executable(hal_bench_runtime acclaim_bench.cpp bvh_bench.cpp)
+# corpus BVH and AMC (MB/s); forward kinematics of a 31-joint skeleton
+# (frames/s).
+add_executable(hal_bench_runtime acclaim_bench.cpp bvh_bench.cpp fk_bench.cpp)
 target_link_libraries(hal_bench_runtime PRIVATE hal_runtime benchmark::benchmark)
 target_compile_definitions(hal_bench_runtime PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
 
@@ -17,6 +18,8 @@ if(HAL_BUILD_TESTS)
     COMMAND hal_bench_front_end --benchmark_min_time=0.01 --benchmark_filter=BM_Parse$)
   add_test(NAME bench.bvh_runs
     COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_BvhReadGenerated)
+  add_test(NAME bench.fk_runs
+    COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_ForwardKinematics)
   add_test(NAME bench.acclaim_runs
     COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_AmcReadGenerated)
 endif()

@@ -127,7 +127,9 @@ BENCHMARK(BM_BvhWriteGenerated)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-// Only meaningful on files that read without diagnostics: refuse otherwise.
+// The main of hal_bench_runtime (every runtime benchmark links into it). The
+// BVH figures are only meaningful on files that read without diagnostics:
+// refuse to run otherwise.
 int main(int argc, char** argv) {
     for (const std::string* text : {&generated(), &largest_corpus_bvh()}) {
         if (text->empty()) continue;

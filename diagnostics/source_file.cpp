@@ -6,7 +6,8 @@ namespace hal {
 
 SourceFile::SourceFile(std::string path, std::string text)
     : path_(std::move(path)), text_(std::move(text)) {
-    line_starts_.push_back(0);
+    // a UTF-8 byte order mark is not part of line 1: columns start after it
+    line_starts_.push_back(text_.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
     for (std::uint32_t i = 0; i < text_.size(); ++i)
         if (text_[i] == '\n') line_starts_.push_back(i + 1);
 }
@@ -17,6 +18,7 @@ std::uint32_t SourceFile::offset_of(std::string_view piece) const {
 
 LineColumn SourceFile::locate(std::uint32_t offset) const {
     offset = std::min<std::uint32_t>(offset, static_cast<std::uint32_t>(text_.size()));
+    offset = std::max(offset, line_starts_[0]);
     auto next = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
     auto index = static_cast<std::uint32_t>(next - line_starts_.begin()) - 1;
     std::string_view before(text_.data() + line_starts_[index], offset - line_starts_[index]);

@@ -1,5 +1,6 @@
 // A source text held in memory with its line table: maps byte offsets to
-// 1-based line and column (columns count UTF-8 code points, tabs count one).
+// 1-based line and column (columns count UTF-8 code points, tabs count one;
+// a UTF-8 byte order mark at the start is not part of line 1).
 #pragma once
 
 #include <cstdint>

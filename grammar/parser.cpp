@@ -42,7 +42,9 @@ public:
         std::string_view text = file_.text();
         const char* p = text.data();
         const char* end = p + text.size();
-        while (p < end || p == text.data()) {
+        if (text.rfind("\xEF\xBB\xBF", 0) == 0) p += 3;  // a UTF-8 byte order mark
+        const char* first_line = p;
+        while (p < end || p == first_line) {
             const char* eol = static_cast<const char*>(std::memchr(p, '\n', end - p));
             const char* line_end = eol ? eol : end;
             const char* content_end = line_end;

@@ -15,8 +15,12 @@
 namespace hal::runtime {
 
 // The ASF as a Skeleton (Source::asf): one joint per bone at the bone's
-// start, the root first, parents before children; see skeleton.hpp for the
-// model. Codes E2xx (docs/formats.md).
+// start, the root first, then depth first in :hierarchy order (the order of
+// :bonedata does not matter); see skeleton.hpp for the model. `axis a b c XYZ`
+// gives pre = Rz(c)·Ry(b)·Rx(a); metres_per_unit = 0.0254 / :units length;
+// angles in degrees whatever the file's unit. :skin is skipped, any other
+// unknown section is an error, and so is the `l` (stretch) dof. Codes
+// E200–E224 (docs/formats.md); returns nullopt when there is any.
 std::optional<Skeleton> read_asf(const SourceFile& file, Diagnostics& diagnostics);
 
 struct AmcReadOptions {
@@ -24,13 +28,18 @@ struct AmcReadOptions {
 };
 
 // The AMC's frames as a Clip over `skeleton` (from read_asf): channel values
-// in degrees whatever the file's angle unit. Codes E3xx.
+// in the skeleton's channel order, in degrees whatever the file's angle unit;
+// frame_time = 1 / options.rate. Frames are numbered from 1; bones may come in
+// any order within a frame, and a bone with dof missing from a frame is an
+// error (not held). Codes E300–E311; returns nullopt when there is any.
 std::optional<Clip> read_amc(const SourceFile& file, const Skeleton& skeleton,
                              Diagnostics& diagnostics, const AmcReadOptions& options = {});
 
-// AMC text for `clip` over an ASF skeleton: :FULLY-SPECIFIED, :DEGREES,
-// frames numbered from 1, one line per bone with dof, values with up to 6
-// decimals. Contract: skeleton.source == Source::asf.
+// AMC text for `clip` over an ASF skeleton: "#!OML:ASF" (the skeleton keeps
+// no ASF name), :FULLY-SPECIFIED, :DEGREES, frames numbered from 1, one line
+// per bone with dof in joint order (the root first, in :root order), values
+// with up to 6 decimals and no trailing zeros, LF. read_amc gives the values
+// back within 0.5e-6. Contract: skeleton.source == Source::asf.
 std::string write_amc(const Skeleton& skeleton, const Clip& clip);
 
 }  // namespace hal::runtime

@@ -788,13 +788,17 @@ TEST(AcclaimMutations, ReadersStayConsistentOnDamagedFiles) {
         std::optional<Skeleton> s = read_asf(asf, d);
         expect_consistent(asf, d, s.has_value());
         if (s) {
-            for (std::size_t j = 1; j < s->joints.size(); ++j) ASSERT_LT(s->joints[j].parent, static_cast<int>(j));
+            for (std::size_t j = 1; j < s->joints.size(); ++j) {
+                ASSERT_LT(s->joints[j].parent, static_cast<int>(j));
+            }
         }
         SourceFile amc("m.amc", mutate(motion_text, rng));
         Diagnostics d2;
         std::optional<Clip> clip = read_amc(amc, test_skeleton(), d2);
         expect_consistent(amc, d2, clip.has_value());
-        if (clip) EXPECT_EQ(clip->values.size(), clip->frames * clip->channels);
+        if (clip) {
+            EXPECT_EQ(clip->values.size(), clip->frames * clip->channels);
+        }
     }
 }
 

@@ -448,8 +448,9 @@ TEST(BvhRead, AnyNestingDepth) {
     ASSERT_EQ(m->skeleton.joints.size(), static_cast<std::size_t>(depth));
     EXPECT_EQ(m->skeleton.joints.back().parent, depth - 2);
     EXPECT_EQ(m->skeleton.joints.back().end_site, Eigen::Vector3d(0, 2, 0));
-    EXPECT_EQ(bvh_profile_problem(m->skeleton), "the root 'r' does not have the channels Xposition Yposition "
-                                                "Zposition and three rotations in its rotation order");
+    EXPECT_EQ(bvh_profile_problem(m->skeleton),
+              "the root 'r' does not have the channels Xposition Yposition "
+              "Zposition and three rotations in its rotation order");
 }
 
 TEST(BvhErrors, NotesPointAtTheFirstDefinition) {

@@ -163,5 +163,39 @@ TEST(Conversion, EveryCorpusClipKeepsItsMotionThroughBvh) {
     EXPECT_GT(files, 100);
 }
 
+// read → write → read is exact to the printed precision (6 decimals) for
+// every corpus BVH: the motion in the writer's profile (the file itself when
+// it is in the profile already) comes back with the same structure and values.
+TEST(Conversion, EveryCorpusBvhComesBackFromTheWriter) {
+    HAL_REQUIRE_CORPUS();
+    const double printed = 0.5e-6 * (1 + 1e-9);  // half the last printed digit, and rounding
+    int files = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(test::corpus_dir())) {
+        if (entry.path().extension() != ".bvh") continue;
+        ++files;
+        Motion read = read_bvh_text(entry.path().filename().string(), test::read_text(entry.path()));
+        std::string problem;
+        std::optional<Motion> profile = to_bvh_profile(read, problem);
+        ASSERT_TRUE(profile) << entry.path() << ": " << problem;
+        Motion back = read_bvh_text("written.bvh", write_bvh(*profile));
+        ASSERT_EQ(back.skeleton.joints.size(), profile->skeleton.joints.size()) << entry.path();
+        for (std::size_t j = 0; j < back.skeleton.joints.size(); ++j) {
+            const Joint& a = profile->skeleton.joints[j];
+            const Joint& b = back.skeleton.joints[j];
+            EXPECT_EQ(a.name, b.name);
+            EXPECT_EQ(a.parent, b.parent);
+            EXPECT_EQ(a.channels, b.channels);
+            EXPECT_LE((a.offset - b.offset).cwiseAbs().maxCoeff(), printed) << entry.path() << " " << a.name;
+        }
+        ASSERT_EQ(back.clip.values.size(), profile->clip.values.size());
+        double worst = 0;
+        for (std::size_t i = 0; i < back.clip.values.size(); ++i)
+            worst = std::max(worst, std::abs(back.clip.values[i] - profile->clip.values[i]));
+        EXPECT_LE(worst, printed) << entry.path();
+        EXPECT_NEAR(back.clip.frame_time, profile->clip.frame_time, 1e-9 * profile->clip.frame_time);
+    }
+    EXPECT_EQ(files, 42);
+}
+
 }  // namespace
 }  // namespace hal::runtime

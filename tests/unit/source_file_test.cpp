@@ -29,6 +29,15 @@ TEST(SourceFile, LineTextDropsLineBreaks) {
     EXPECT_EQ(f.line_text(0), "");
 }
 
+TEST(SourceFile, ByteOrderMarkIsNotPartOfTheFirstLine) {
+    SourceFile f("b.hal", "\xEF\xBB\xBFhal 1\nx");
+    EXPECT_EQ(f.line_text(1), "hal 1");
+    EXPECT_EQ(f.locate(3).column, 1u);
+    EXPECT_EQ(f.locate(7).column, 5u);
+    EXPECT_EQ(f.locate(0).column, 1u);  // inside the mark: clamped to the start
+    EXPECT_EQ(f.line_text(2), "x");
+}
+
 TEST(SourceFile, EmptyTextHasOneEmptyLine) {
     SourceFile f("e.hal", "");
     EXPECT_EQ(f.line_count(), 1u);
