@@ -39,6 +39,7 @@ public:
     void add(Diagnostic d) { items_.push_back(std::move(d)); }
 
     const std::vector<Diagnostic>& items() const { return items_; }
+    Diagnostic& back() { return items_.back(); }  // contract: not empty
     std::vector<Diagnostic> sorted() const;
     bool has_errors() const;
     std::size_t size() const { return items_.size(); }

@@ -1,6 +1,7 @@
 #include "diagnostics/source_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace hal {
 
@@ -33,6 +34,14 @@ std::string_view SourceFile::line_text(std::uint32_t line) const {
     std::string_view result(text_.data() + begin, end - begin);
     if (!result.empty() && result.back() == '\r') result.remove_suffix(1);
     return result;
+}
+
+bool equals_ignoring_case(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+            return false;
+    return true;
 }
 
 std::uint32_t count_code_points(std::string_view bytes) {

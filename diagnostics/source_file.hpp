@@ -40,6 +40,9 @@ private:
     std::vector<std::uint32_t> line_starts_;
 };
 
+// Whether two strings are equal ignoring ASCII letter case.
+bool equals_ignoring_case(std::string_view a, std::string_view b);
+
 // Counts the code points in `bytes` (bytes that are not UTF-8 continuation
 // bytes); any byte string is accepted.
 std::uint32_t count_code_points(std::string_view bytes);

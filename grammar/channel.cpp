@@ -1,19 +1,8 @@
 #include "grammar/channel.hpp"
 
-#include <cctype>
+#include "diagnostics/source_file.hpp"
 
 namespace hal {
-namespace {
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
-            return false;
-    return true;
-}
-
-}  // namespace
 
 std::optional<checked::ChannelKind> channel_kind(std::string_view c) {
     using checked::ChannelKind;

@@ -77,7 +77,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
                 continue;
             }
             const std::vector<std::string>& channels = found->second;
-            auto same = [&](const std::string& c) { return edit_distance(c, name.channel) == 0 && c.size() == name.channel.size(); };
+            auto same = [&](const std::string& c) { return equals_ignoring_case(c, name.channel); };
             if (std::none_of(channels.begin(), channels.end(), same))
                 diagnostics
                     .error("E035", span_of(file, name.channel),

@@ -13,12 +13,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "diagnostics/error_budget.hpp"
+#include "diagnostics/source_file.hpp"
 #include "runtime/acclaim.hpp"
 
 namespace hal::runtime {
 namespace {
 
-constexpr std::size_t max_problems = 20;
 constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -26,15 +27,6 @@ inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 std::string plural(std::size_t n, std::string_view one, std::string_view many) {
     return fmt::format("{} {}", n, n == 1 ? one : many);
-}
-
-bool same_ignoring_case(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        char x = a[i] >= 'a' && a[i] <= 'z' ? static_cast<char>(a[i] - 32) : a[i];
-        if (x != b[i]) return false;
-    }
-    return true;
 }
 
 struct Bone {
@@ -66,7 +58,7 @@ public:
         begin_ = text.data();
         p_ = begin_;
         end_ = begin_ + text.size();
-        while (p_ < end_ && !stopped_) {
+        while (p_ < end_ && !budget_.spent()) {
             while (p_ < end_ && is_blank(*p_)) ++p_;
             if (p_ == end_) break;
             char c = *p_;
@@ -90,10 +82,10 @@ public:
                 bone_line();
             }
         }
-        if (stopped_) return std::nullopt;
+        if (budget_.spent()) return std::nullopt;
         finish_frame(true);
         if (frames_ == 0) error("E308", Span{file_size(), file_size()}, "no frames");
-        if (errors_ > 0 || stopped_) return std::nullopt;
+        if (budget_.count() > 0 || budget_.spent()) return std::nullopt;
 
         Clip clip;
         clip.frame_time = 1.0 / options_.rate;
@@ -128,10 +120,7 @@ private:
     const char* p_ = nullptr;
     const char* end_ = nullptr;
 
-    std::size_t errors_ = 0;
-    bool stopped_ = false;
-    Diagnostic* last_ = nullptr;
-    Diagnostic discarded_;
+    ErrorBudget budget_{diag_};
 
     bool radians_ = false;
     std::string_view angle_unit_;  // the first :DEGREES or :RADIANS line
@@ -158,15 +147,7 @@ private:
     }
     Diagnostic& error(const char* code, Span where, std::string message) {
         frame_bad_ = true;
-        if (stopped_) return discarded_;
-        if (errors_ == max_problems) {
-            last_->notes.push_back({fmt::format("stopped after {} problems", max_problems), std::nullopt});
-            stopped_ = true;
-            return discarded_ = {};
-        }
-        ++errors_;
-        last_ = &diag_.error(code, where, std::move(message));
-        return *last_;
+        return budget_.error(code, where, std::move(message));
     }
 
     void skip_line() {
@@ -206,8 +187,8 @@ private:
             skip_line();
             return;
         }
-        bool degrees = same_ignoring_case(word, ":DEGREES");
-        if (degrees || same_ignoring_case(word, ":RADIANS")) {
+        bool degrees = equals_ignoring_case(word, ":DEGREES");
+        if (degrees || equals_ignoring_case(word, ":RADIANS")) {
             if (!angle_unit_.empty() && (degrees == radians_)) {
                 error("E310", word, fmt::format("'{}' conflicts with '{}'", word, angle_unit_))
                     .notes.push_back({"angle unit given here", span(angle_unit_)});
@@ -215,7 +196,7 @@ private:
                 angle_unit_ = word;
                 radians_ = !degrees;
             }
-        } else if (!same_ignoring_case(word, ":FULLY-SPECIFIED")) {
+        } else if (!equals_ignoring_case(word, ":FULLY-SPECIFIED")) {
             error("E310", word, fmt::format("unknown header line '{}'", word))
                 .notes.push_back({"header lines are :FULLY-SPECIFIED, :DEGREES and :RADIANS", std::nullopt});
             skip_line();

@@ -12,12 +12,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "diagnostics/error_budget.hpp"
 #include "runtime/acclaim.hpp"
 
 namespace hal::runtime {
 namespace {
 
-constexpr std::size_t max_problems = 20;
 constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -125,7 +125,7 @@ public:
     std::optional<Skeleton> read() {
         std::string_view text = file_.text();
         std::size_t pos = 0;
-        while (pos <= text.size() && !stopped_) {
+        while (pos <= text.size() && !budget_.spent()) {
             std::size_t nl = text.find('\n', pos);
             std::size_t stop = nl == std::string_view::npos ? text.size() : nl;
             std::string_view line = text.substr(pos, stop - pos);
@@ -134,19 +134,16 @@ public:
             if (nl == std::string_view::npos) break;
             pos = nl + 1;
         }
-        if (stopped_) return std::nullopt;
+        if (budget_.spent()) return std::nullopt;
         finish_section();
-        if (stopped_) return std::nullopt;
+        if (budget_.spent()) return std::nullopt;
         return assemble();
     }
 
 private:
     const SourceFile& file_;
     Diagnostics& diag_;
-    std::size_t errors_ = 0;
-    bool stopped_ = false;
-    Diagnostic* last_ = nullptr;
-    Diagnostic discarded_;
+    ErrorBudget budget_{diag_};
 
     Section section_ = Section::none;
     std::map<Section, std::string_view> sections_seen_;
@@ -186,15 +183,7 @@ private:
         return error(code, span(where), std::move(message));
     }
     Diagnostic& error(const char* code, Span where, std::string message) {
-        if (stopped_) return discarded_;
-        if (errors_ == max_problems) {
-            last_->notes.push_back({fmt::format("stopped after {} problems", max_problems), std::nullopt});
-            stopped_ = true;
-            return discarded_ = {};
-        }
-        ++errors_;
-        last_ = &diag_.error(code, where, std::move(message));
-        return *last_;
+        return budget_.error(code, where, std::move(message));
     }
 
     // ---- lines --------------------------------------------------------------
@@ -717,7 +706,7 @@ private:
             for (int k : path) state[k] = 2;
         }
 
-        if (errors_ > 0 || stopped_) return std::nullopt;
+        if (budget_.count() > 0 || budget_.spent()) return std::nullopt;
         return build(order, parent);
     }
 

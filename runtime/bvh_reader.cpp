@@ -2,7 +2,7 @@
 // read token by token (it is small); the MOTION section line by line with
 // std::from_chars, writing straight into the clip (no per-value allocation).
 // Every problem is a diagnostic E1xx (docs/formats.md); the MOTION section is
-// checked to the end (up to max_errors), one line at a time, so a line with a
+// checked to the end (up to the error budget, 20), one line at a time, so a line with a
 // wrong number of values costs one error, not one per following frame.
 #include <fmt/format.h>
 
@@ -17,12 +17,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "diagnostics/error_budget.hpp"
+#include "diagnostics/source_file.hpp"
 #include "runtime/bvh.hpp"
 
 namespace hal::runtime {
 namespace {
 
-constexpr std::size_t max_errors = 20;
 
 constexpr std::string_view channel_names_note =
     "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation";
@@ -30,17 +31,6 @@ constexpr std::string_view channel_names_note =
 // Blanks within a line; '\r' is one, so LF, CRLF and mixed endings read alike.
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 inline bool is_space(char c) { return is_blank(c) || c == '\n'; }
-
-bool same_ignoring_case(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        char x = a[i], y = b[i];
-        if (x >= 'a' && x <= 'z') x = static_cast<char>(x - 32);
-        if (y >= 'a' && y <= 'z') y = static_cast<char>(y - 32);
-        if (x != y) return false;
-    }
-    return true;
-}
 
 // A token quoted for a message, cut at 40 bytes (on a code point boundary).
 std::string quoted(std::string_view text) {
@@ -90,7 +80,7 @@ struct Token {
     bool eof() const { return text.empty(); }
     std::uint32_t end() const { return begin + static_cast<std::uint32_t>(text.size()); }
     Span span() const { return {begin, end()}; }
-    bool is(std::string_view keyword) const { return same_ignoring_case(text, keyword); }
+    bool is(std::string_view keyword) const { return equals_ignoring_case(text, keyword); }
 };
 
 // Thrown (internally) when the structure of the hierarchy is broken: the
@@ -99,17 +89,15 @@ struct Stop {};
 
 class Reader {
 public:
-    Reader(const SourceFile& file, const BvhReadOptions& options) : text_(file.text()), options_(options) {}
+    Reader(const SourceFile& file, const BvhReadOptions& options, Diagnostics& diagnostics)
+        : text_(file.text()), options_(options), budget_(diagnostics) {}
 
-    std::optional<Motion> run(Diagnostics& diagnostics) {
+    std::optional<Motion> run() {
         try {
             read_file();
         } catch (const Stop&) {
         }
-        if (!errors_.empty()) {
-            for (Diagnostic& d : errors_) diagnostics.add(std::move(d));
-            return std::nullopt;
-        }
+        if (budget_.count() > 0) return std::nullopt;
         motion_.skeleton.source = Skeleton::Source::bvh;
         return std::move(motion_);
     }
@@ -117,16 +105,11 @@ public:
 private:
     // ---- diagnostics ---------------------------------------------------------
 
-    // Records an error; past max_errors, adds the "too many errors" note to
-    // the last one and stops reading.
+    // Records an error; past the budget, stops reading.
     Diagnostic& error(std::string_view code, Span span, std::string message) {
-        if (errors_.size() == max_errors) {
-            errors_.back().notes.push_back(
-                {fmt::format("too many errors: stopped after {}", max_errors), std::nullopt});
-            throw Stop{};
-        }
-        errors_.push_back({Severity::error, std::string(code), std::move(message), span, {}});
-        return errors_.back();
+        Diagnostic& d = budget_.error(std::string(code), span, std::move(message));
+        if (budget_.spent()) throw Stop{};
+        return d;
     }
 
     [[noreturn]] void fail(std::string_view code, Span span, std::string message) {
@@ -385,7 +368,7 @@ private:
     // value, if any, in `rest`.
     static bool keyword_colon(const Token& t, std::string_view keyword, Token& rest) {
         std::size_t n = keyword.size() + 1;
-        if (t.text.size() < n || t.text[n - 1] != ':' || !same_ignoring_case(t.text.substr(0, n - 1), keyword))
+        if (t.text.size() < n || t.text[n - 1] != ':' || !equals_ignoring_case(t.text.substr(0, n - 1), keyword))
             return false;
         rest = {t.text.substr(n), t.begin + static_cast<std::uint32_t>(n)};
         return true;
@@ -524,7 +507,7 @@ private:
     std::string_view text_;
     const BvhReadOptions& options_;
     std::size_t pos_ = 0;
-    std::vector<Diagnostic> errors_;
+    ErrorBudget budget_;
     std::unordered_map<std::string_view, Span> names_;
     Motion motion_;
 };
@@ -532,7 +515,7 @@ private:
 }  // namespace
 
 std::optional<Motion> read_bvh(const SourceFile& file, Diagnostics& diagnostics, const BvhReadOptions& options) {
-    return Reader(file, options).run(diagnostics);
+    return Reader(file, options, diagnostics).run();
 }
 
 }  // namespace hal::runtime

@@ -1,7 +1,8 @@
 #include "runtime/skeleton.hpp"
 
 #include <array>
-#include <cctype>
+
+#include "diagnostics/source_file.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -10,14 +11,6 @@ constexpr std::array<std::string_view, 6> bvh_names = {"Xposition", "Yposition",
                                                        "Xrotation", "Yrotation", "Zrotation"};
 constexpr std::array<std::string_view, 6> asf_names = {"tx", "ty", "tz", "rx", "ry", "rz"};
 
-bool same_ignoring_case(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
-            return false;
-    return true;
-}
-
 }  // namespace
 
 std::string_view bvh_name(ChannelType t) { return bvh_names[static_cast<int>(t)]; }
@@ -25,13 +18,13 @@ std::string_view asf_name(ChannelType t) { return asf_names[static_cast<int>(t)]
 
 std::optional<ChannelType> channel_from_bvh_name(std::string_view name) {
     for (int i = 0; i < 6; ++i)
-        if (same_ignoring_case(name, bvh_names[i])) return static_cast<ChannelType>(i);
+        if (equals_ignoring_case(name, bvh_names[i])) return static_cast<ChannelType>(i);
     return std::nullopt;
 }
 
 std::optional<ChannelType> channel_from_asf_name(std::string_view name) {
     for (int i = 0; i < 6; ++i)
-        if (same_ignoring_case(name, asf_names[i])) return static_cast<ChannelType>(i);
+        if (equals_ignoring_case(name, asf_names[i])) return static_cast<ChannelType>(i);
     return std::nullopt;
 }
 

@@ -424,7 +424,7 @@ TEST(BvhErrors, AllMotionProblemsUpToTwenty) {
         EXPECT_EQ(file.locate(d.items()[i].span.begin).line, 21 + i);
         EXPECT_EQ(d.items()[i].notes.size(), i == 19 ? 1u : 0u);
     }
-    EXPECT_EQ(d.items()[19].notes[0].message, "too many errors: stopped after 20");
+    EXPECT_EQ(d.items()[19].notes[0].message, "stopped after 20 problems");
 
     // exactly 20: no note
     std::string twenty = replace(base, "Frames: 2", "Frames: 22");
