@@ -8,6 +8,7 @@ add_library(hal_grammar
   number.cpp
   parser.cpp
   printer.cpp
+  script_writer.cpp
   skeleton_check.cpp
   statement.cpp)
 target_link_libraries(hal_grammar PUBLIC hal_diagnostics Boost::headers fmt::fmt)

@@ -17,6 +17,7 @@ add_executable(hal_unit_tests
   unit/printer_test.cpp
   unit/render_test.cpp
   unit/rotation_test.cpp
+  unit/script_writer_test.cpp
   unit/skeleton_check_test.cpp
   unit/source_file_test.cpp
   unit/unwrap_test.cpp)

@@ -1,0 +1,76 @@
+#include "grammar/script_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "diagnostics/source_file.hpp"
+#include "grammar/parser.hpp"
+#include "grammar/printer.hpp"
+
+namespace hal {
+namespace {
+
+std::string quoted(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + '"';
+}
+
+bool is_identifier(std::string_view name) {
+    if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    return true;
+}
+
+// Shortest text that reads back to `v` exactly ("-0" as "0").
+std::string number(double v) { return v == 0 ? "0" : fmt::format("{}", v); }
+std::string signed_number(double v) { return v > 0 ? "+" + number(v) : number(v); }
+
+std::string duration(double frames, double rate) {
+    if (frames == std::floor(frames)) return number(frames) + "f";
+    return number(frames / rate) + "s";
+}
+
+}  // namespace
+
+std::string write_script(const checked::Script& script, const ScriptWriteOptions& options) {
+    std::string text = fmt::format("hal {}\nrate {}\n", script.version, number(script.rate));
+    if (!script.skeleton.empty()) text += "skeleton " + quoted(script.skeleton) + "\n";
+    for (const auto& [key, value] : script.meta) text += "meta " + key + " " + quoted(value) + "\n";
+    for (const checked::Action& action : script.actions) {
+        text += "\naction " + action.name + "\n";
+        for (const checked::Track& track : action.tracks) {
+            text += "  " + (is_identifier(track.joint) ? track.joint : quoted(track.joint)) + "." + track.channel;
+            switch (track.form) {
+                case checked::TrackForm::constant: text += " = " + number(track.initial); break;
+                case checked::TrackForm::qualitative:
+                    text += " : ";
+                    for (Kineteme k : track.word) text += to_char(k);
+                    break;
+                case checked::TrackForm::quantitative:
+                    text += " " + number(track.initial) + " |";
+                    for (std::size_t i = 0; i < track.atoms.size(); ++i) {
+                        if (i > 0 && i % static_cast<std::size_t>(std::max(1, options.atoms_per_line)) == 0)
+                            text += "\n    |";
+                        const checked::Atom& a = track.atoms[i];
+                        text += fmt::format(" {} {} {}", to_char(a.kineteme), duration(a.frames, script.rate),
+                                            signed_number(a.displacement));
+                    }
+                    break;
+            }
+            text += "\n";
+        }
+        text += "end\n";
+    }
+    // the canonical layout is the formatter's
+    SourceFile file("written.hal", std::move(text));
+    Diagnostics diagnostics;
+    return format(parse(file, diagnostics));
+}
+
+}  // namespace hal
