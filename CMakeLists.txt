@@ -33,6 +33,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 add_subdirectory(diagnostics)
 add_subdirectory(grammar)
 add_subdirectory(runtime)
+add_subdirectory(analyzer)
 add_subdirectory(cli)
 
 if(HAL_BUILD_TESTS)

@@ -13,6 +13,7 @@ add_executable(hal_unit_tests
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
   unit/kineteme_test.cpp
+  unit/lowpass_test.cpp
   unit/parser_test.cpp
   unit/printer_test.cpp
   unit/render_test.cpp
@@ -21,7 +22,7 @@ add_executable(hal_unit_tests
   unit/skeleton_check_test.cpp
   unit/source_file_test.cpp
   unit/unwrap_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime GTest::gtest GTest::gtest_main)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"
