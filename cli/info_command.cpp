@@ -26,8 +26,7 @@ std::string channel_names(const runtime::Skeleton& s, const runtime::Joint& j, c
     std::string out;
     for (std::size_t c = 0; c < j.channels.size(); ++c) {
         if (c) out += separator;
-        out += s.source == runtime::Skeleton::Source::asf ? runtime::asf_name(j.channels[c])
-                                                         : runtime::bvh_name(j.channels[c]);
+        out += s.channel_name(j.channels[c]);
     }
     return out;
 }
@@ -80,8 +79,7 @@ void print_json(const InfoOptions& o, const Loaded& l, double height) {
                                  joint.offset.x(), joint.offset.y(), joint.offset.z());
         for (std::size_t k = 0; k < joint.channels.size(); ++k)
             std::cout << (k ? "," : "")
-                      << json_quote(s.source == runtime::Skeleton::Source::asf ? runtime::asf_name(joint.channels[k])
-                                                                              : runtime::bvh_name(joint.channels[k]));
+                      << json_quote(s.channel_name(joint.channels[k]));
         std::cout << "]}";
     }
     std::cout << "]}\n";

@@ -41,7 +41,7 @@ std::optional<SkeletonChannels> load_skeleton_channels(const std::string& path, 
     for (const runtime::Joint& joint : skeleton->joints) {
         auto& names = channels[joint.name];
         for (runtime::ChannelType c : joint.channels)
-            names.emplace_back(*format == Format::asf ? runtime::asf_name(c) : runtime::bvh_name(c));
+            names.emplace_back(skeleton->channel_name(c));
     }
     return channels;
 }

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "diagnostics/diagnostic.hpp"
+
 namespace hal {
 
 struct LineColumn {
@@ -26,6 +28,11 @@ public:
     // Byte offset of a view that points into text(). Contract: `piece` is a
     // sub-view of text() (or an empty view at its end).
     std::uint32_t offset_of(std::string_view piece) const;
+    // The span of such a view.
+    Span span_of(std::string_view piece) const {
+        std::uint32_t begin = offset_of(piece);
+        return {begin, begin + static_cast<std::uint32_t>(piece.size())};
+    }
 
     LineColumn locate(std::uint32_t offset) const;
     // Byte offset where 1-based line `line` starts.

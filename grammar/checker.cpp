@@ -55,10 +55,7 @@ public:
     }
 
 private:
-    Span span(ast::Text t) const {
-        std::uint32_t b = file_.offset_of(t);
-        return {b, b + static_cast<std::uint32_t>(t.size())};
-    }
+    Span span(ast::Text t) const { return file_.span_of(t); }
     Span span(const ast::TrackName& n) const { return {span(n.joint).begin, span(n.channel).end}; }
     Span span(const ast::Quantity& q) const {
         Span s = span(q.number);

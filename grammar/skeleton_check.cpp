@@ -7,11 +7,6 @@
 namespace hal {
 namespace {
 
-Span span_of(const SourceFile& file, ast::Text t) {
-    std::uint32_t b = file.offset_of(t);
-    return {b, b + static_cast<std::uint32_t>(t.size())};
-}
-
 std::size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -70,7 +65,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
             std::string joint = name.joint.front() == '"' ? ast::unquote(name.joint) : std::string(name.joint);
             auto found = skeleton.find(joint);
             if (found == skeleton.end()) {
-                Diagnostic& d = diagnostics.error("E034", span_of(file, name.joint),
+                Diagnostic& d = diagnostics.error("E034", file.span_of(name.joint),
                                                   fmt::format("unknown joint '{}' in skeleton '{}'", joint, path));
                 if (auto guess = closest(joint, joint_names))
                     d.notes.push_back({fmt::format("did you mean '{}'?", *guess), std::nullopt});
@@ -80,7 +75,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
             auto same = [&](const std::string& c) { return equals_ignoring_case(c, name.channel); };
             if (std::none_of(channels.begin(), channels.end(), same))
                 diagnostics
-                    .error("E035", span_of(file, name.channel),
+                    .error("E035", file.span_of(name.channel),
                            fmt::format("joint '{}' has no channel '{}'", joint, name.channel))
                     .notes.push_back({channels.empty() ? fmt::format("'{}' has no channels in '{}'", joint, path)
                                                        : fmt::format("its channels: {}", joined(channels)),
@@ -91,7 +86,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
 
 void skeleton_unusable(const ast::SkeletonLine& line, const SourceFile& file, const std::string& why,
                        Diagnostics& diagnostics) {
-    diagnostics.error("E036", span_of(file, line.path),
+    diagnostics.error("E036", file.span_of(line.path),
                       fmt::format("cannot use skeleton '{}': {}", ast::unquote(line.path), why));
 }
 

@@ -10,5 +10,6 @@ add_library(hal_runtime
   forward_kinematics.cpp
   rotation.cpp
   skeleton.cpp
-  unwrap.cpp)
+  unwrap.cpp
+  value_text.cpp)
 target_link_libraries(hal_runtime PUBLIC hal_diagnostics Eigen3::Eigen fmt::fmt)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/bvh.hpp"
+#include "runtime/value_text.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -18,22 +19,6 @@ bool plain_name(std::string_view name) {
     for (char c : name)
         if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
     return true;
-}
-
-// A value with at most 6 decimals, trailing zeros (and a trailing '.')
-// dropped, and no "-0".
-void append_value(std::string& out, double v) {
-    char buffer[400];  // the longest "{:.6f}" of a double is 317 characters
-    char* end = fmt::format_to(buffer, "{:.6f}", v);
-    if (std::find(buffer, end, '.') != end) {
-        while (end[-1] == '0') --end;
-        if (end[-1] == '.') --end;
-    }
-    if (end - buffer == 2 && buffer[0] == '-' && buffer[1] == '0') {
-        out += '0';
-        return;
-    }
-    out.append(buffer, end);
 }
 
 void append_vector(std::string& out, const Eigen::Vector3d& v) {

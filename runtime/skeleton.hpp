@@ -68,6 +68,10 @@ struct Skeleton {
     std::size_t channel_count() const;
     // Index in a frame of the first channel of each joint.
     std::vector<std::size_t> channel_offsets() const;
+    // A channel's name as this skeleton's format writes it: "rx" (ASF) or "Xrotation" (BVH).
+    std::string_view channel_name(ChannelType t) const {
+        return source == Source::asf ? asf_name(t) : bvh_name(t);
+    }
 };
 
 }  // namespace hal::runtime

@@ -1,0 +1,12 @@
+// How the writers print a channel value or offset: fixed point with at most
+// 6 decimals, trailing zeros (and a trailing '.') dropped, "-0" as "0". A
+// reader reads it back within half the 6th decimal.
+#pragma once
+
+#include <string>
+
+namespace hal::runtime {
+
+void append_value(std::string& out, double v);
+
+}  // namespace hal::runtime
