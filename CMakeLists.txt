@@ -35,6 +35,7 @@ add_subdirectory(grammar)
 add_subdirectory(runtime)
 add_subdirectory(analyzer)
 add_subdirectory(cli)
+add_subdirectory(tools)
 
 if(HAL_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,12 @@
 #include "analyzer/lowpass.hpp"
 
-#include <unsupported/Eigen/FFT>
+#include <fftw3.h>
 
 #include <cmath>
-#include <complex>
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <mutex>
 
 namespace hal::analyzer {
 namespace {
@@ -17,32 +20,81 @@ double gain(double frequency, const LowpassOptions& o) {
     return 0.5 * (1 + std::cos(pi * (frequency - o.cutoff_hz) / (stop - o.cutoff_hz)));
 }
 
+struct FftwFree {
+    void operator()(double* p) const { fftw_free(p); }
+};
+using Buffer = std::unique_ptr<double[], FftwFree>;
+
+Buffer allocate(std::size_t n) { return Buffer(fftw_alloc_real(n)); }
+
+// The DST-I plan of each size, made once (FFTW's planner is not
+// thread-safe: a mutex guards it) and run on any thread with fftw_execute_r2r
+// on buffers from fftw_alloc_real (same alignment as the planning buffers).
+fftw_plan dst_plan(std::size_t size) {
+    static std::mutex mutex;
+    static std::map<std::size_t, fftw_plan> plans;
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = plans.find(size);
+    if (it != plans.end()) return it->second;
+    Buffer in = allocate(size), out = allocate(size);
+    fftw_plan plan = fftw_plan_r2r_1d(static_cast<int>(size), in.get(), out.get(), FFTW_RODFT00, FFTW_ESTIMATE);
+    plans.emplace(size, plan);
+    return plan;
+}
+
+bool seven_smooth(std::size_t m) {
+    for (std::size_t p : {2, 3, 5, 7})
+        while (m % p == 0) m /= p;
+    return m == 1;
+}
+
+// The filtered curve's length: the smallest at least n whose odd extension's
+// period 2(length - 1) factors into 2, 3, 5 and 7 (FFTW is several times
+// slower on lengths with large prime factors).
+std::size_t transform_length(std::size_t n) {
+    std::size_t m = n;
+    while (!seven_smooth(m - 1)) ++m;
+    return m;
+}
+
 }  // namespace
 
-std::vector<double> lowpass(std::span<const double> curve, double rate, const LowpassOptions& options) {
-    const std::size_t n = curve.size();
-    if (n < 3) return {curve.begin(), curve.end()};
+// The odd extension of the detrended curve r (r[0] = r[n-1] = 0) has period
+// P = 2(n-1); its spectrum is the DST-I of r[1..n-2]: coefficient k is the
+// sine with k+1 half-periods over the curve, frequency (k+1)·rate/P. The
+// DST-I is its own inverse up to the factor P.
+std::vector<double> lowpass(std::span<const double> original, double rate, const LowpassOptions& options) {
+    const std::size_t length = original.size();
+    if (length < 3) return {original.begin(), original.end()};
+    // the curve, continued by point reflection about its last sample to the
+    // transform's length: the mirroring the odd extension does at the ends
+    const std::size_t n = transform_length(length);
+    thread_local std::vector<double> curve;
+    curve.assign(original.begin(), original.end());
+    for (std::size_t j = 1; length + j <= n; ++j)  // n - length < length - 1 (7-smooth numbers are dense)
+        curve.push_back(2 * original[length - 1] - original[length - 1 - j]);
     const double first = curve.front(), last = curve.back();
     auto line = [&](std::size_t i) { return first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1); };
 
-    // one period of the odd extension: d[0..n-1], then -d[n-2..1]
-    const std::size_t period = 2 * (n - 1);
-    std::vector<double> extended(period);
-    for (std::size_t i = 0; i < n; ++i) extended[i] = curve[i] - line(i);
-    for (std::size_t k = 1; k + 1 < n; ++k) extended[n - 1 + k] = -extended[n - 1 - k];
-
-    Eigen::FFT<double> fft;
-    std::vector<std::complex<double>> spectrum;
-    fft.fwd(spectrum, extended);
-    for (std::size_t k = 0; k < spectrum.size(); ++k) {
-        std::size_t bin = std::min(k, period - k);  // negative frequencies mirror positive ones
-        spectrum[k] *= gain(static_cast<double>(bin) * rate / static_cast<double>(period), options);
+    const std::size_t size = n - 2;
+    const double period = 2.0 * static_cast<double>(n - 1);
+    fftw_plan plan = dst_plan(size);
+    thread_local std::size_t capacity = 0;
+    thread_local Buffer a, b;
+    if (capacity < size) {
+        a = allocate(size);
+        b = allocate(size);
+        capacity = size;
     }
-    std::vector<double> filtered;
-    fft.inv(filtered, spectrum);
+    for (std::size_t j = 0; j < size; ++j) a[j] = curve[j + 1] - line(j + 1);
+    fftw_execute_r2r(plan, a.get(), b.get());
+    for (std::size_t k = 0; k < size; ++k) b[k] *= gain(static_cast<double>(k + 1) * rate / period, options) / period;
+    fftw_execute_r2r(plan, b.get(), a.get());
 
-    std::vector<double> result(n);
-    for (std::size_t i = 0; i < n; ++i) result[i] = filtered[i] + line(i);
+    std::vector<double> result(length);
+    result[0] = first;
+    for (std::size_t j = 1; j < length && j < n - 1; ++j) result[j] = a[j - 1] + line(j);
+    if (length == n) result[n - 1] = last;
     return result;
 }
 

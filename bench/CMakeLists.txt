@@ -11,6 +11,12 @@ add_executable(hal_bench_runtime acclaim_bench.cpp bvh_bench.cpp fk_bench.cpp)
 target_link_libraries(hal_bench_runtime PRIVATE hal_runtime benchmark::benchmark)
 target_compile_definitions(hal_bench_runtime PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
 
+# Analysis of the CMU AMC clips: samples/s (frames × DOFs) for analyze()
+# and its steps, files/s end to end.
+add_executable(hal_bench_analyzer analyzer_bench.cpp)
+target_link_libraries(hal_bench_analyzer PRIVATE hal_analyzer benchmark::benchmark)
+target_compile_definitions(hal_bench_analyzer PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.
 if(HAL_BUILD_TESTS)
@@ -22,4 +28,6 @@ if(HAL_BUILD_TESTS)
     COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_ForwardKinematics)
   add_test(NAME bench.acclaim_runs
     COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_AmcReadGenerated)
+  add_test(NAME bench.analyzer_runs
+    COMMAND hal_bench_analyzer --benchmark_min_time=0.01 --benchmark_filter=BM_Segment)
 endif()

@@ -7,7 +7,11 @@ add_executable(hal
   check_command.cpp
   convert_command.cpp
   fmt_command.cpp
-  info_command.cpp)
-target_link_libraries(hal PRIVATE hal_grammar hal_runtime CLI11::CLI11)
+  info_command.cpp
+  analyze_command.cpp
+  batch.cpp
+  progress.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(hal PRIVATE hal_analyzer hal_grammar hal_runtime CLI11::CLI11 Threads::Threads)
 # build/hal, where README's commands call it
 set_target_properties(hal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <filesystem>
-#include <iostream>
+#include <limits>
+#include <ostream>
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
@@ -16,13 +18,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool report(const SourceFile& file, const Diagnostics& diagnostics) {
-    for (const Diagnostic& d : diagnostics.sorted()) render_text(std::cerr, file, d);
+bool report(std::ostream& out, const SourceFile& file, const Diagnostics& diagnostics) {
+    for (const Diagnostic& d : diagnostics.sorted()) render_text(out, file, d);
     return !diagnostics.has_errors();
 }
 
+// read_source, reporting on `out` instead of standard error.
+std::optional<SourceFile> read_source_to(std::ostream& out, const std::string& path) {
+    std::string error;
+    std::optional<std::string> text = read_file(path, error);
+    if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
+        error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
+    if (!text) {
+        render_plain_error(out, error);
+        return std::nullopt;
+    }
+    return SourceFile(path, std::move(*text));
+}
+
 // The ASF for `amc`: the given one, else the only .asf in its folder.
-std::optional<std::string> find_asf(const std::string& amc, const std::string& given) {
+std::optional<std::string> find_asf(std::ostream& out, const std::string& amc, const std::string& given) {
     if (!given.empty()) return given;
     fs::path folder = fs::path(amc).parent_path();
     std::error_code ec;
@@ -30,8 +45,8 @@ std::optional<std::string> find_asf(const std::string& amc, const std::string& g
     for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec))
         if (format_of(entry.path().string()) == Format::asf) found.push_back(entry.path());
     if (found.size() == 1) return found[0].string();
-    render_plain_error(std::cerr, fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
-                                              found.empty() ? "no .asf beside it" : "several .asf beside it"));
+    render_plain_error(out, fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
+                                        found.empty() ? "no .asf beside it" : "several .asf beside it"));
     return std::nullopt;
 }
 
@@ -46,53 +61,54 @@ std::optional<Format> format_of(const std::string& path) {
     return std::nullopt;
 }
 
-std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status) {
+std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
+                                  std::ostream& reports) {
     status = status_usage;
     std::optional<Format> format = format_of(path);
     if (!format) {
-        render_plain_error(std::cerr, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
+        render_plain_error(reports, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
         return std::nullopt;
     }
     if (options.rate && !(*options.rate > 0 && *options.rate <= 1e6)) {
-        render_plain_error(std::cerr, "--rate must be above 0 and at most 1000000");
+        render_plain_error(reports, "--rate must be above 0 and at most 1000000");
         return std::nullopt;
     }
     Loaded loaded{*format, {}, {}};
     if (*format == Format::bvh) {
-        std::optional<SourceFile> source = read_source(path);
+        std::optional<SourceFile> source = read_source_to(reports, path);
         if (!source) return std::nullopt;
         Diagnostics diagnostics;
         std::optional<runtime::Motion> motion = runtime::read_bvh(*source, diagnostics, {options.rate});
         status = status_diagnostics;
-        if (!report(*source, diagnostics) || !motion) return std::nullopt;
+        if (!report(reports, *source, diagnostics) || !motion) return std::nullopt;
         loaded.motion = std::move(*motion);
         status = status_ok;
         return loaded;
     }
     std::string asf_path = path;
     if (*format == Format::amc) {
-        std::optional<std::string> found = find_asf(path, options.asf);
+        std::optional<std::string> found = find_asf(reports, path, options.asf);
         if (!found) return std::nullopt;
         asf_path = *found;
         loaded.skeleton_path = asf_path;
     }
-    std::optional<SourceFile> asf_source = read_source(asf_path);
+    std::optional<SourceFile> asf_source = read_source_to(reports, asf_path);
     if (!asf_source) return std::nullopt;
     Diagnostics asf_diagnostics;
     std::optional<runtime::Skeleton> skeleton = runtime::read_asf(*asf_source, asf_diagnostics);
     status = status_diagnostics;
-    if (!report(*asf_source, asf_diagnostics) || !skeleton) return std::nullopt;
+    if (!report(reports, *asf_source, asf_diagnostics) || !skeleton) return std::nullopt;
     loaded.motion.skeleton = std::move(*skeleton);
     loaded.motion.clip.channels = loaded.motion.skeleton.channel_count();
     if (*format == Format::amc) {
         status = status_usage;
-        std::optional<SourceFile> source = read_source(path);
+        std::optional<SourceFile> source = read_source_to(reports, path);
         if (!source) return std::nullopt;
         Diagnostics diagnostics;
         std::optional<runtime::Clip> clip =
             runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120)});
         status = status_diagnostics;
-        if (!report(*source, diagnostics) || !clip) return std::nullopt;
+        if (!report(reports, *source, diagnostics) || !clip) return std::nullopt;
         loaded.motion.clip = std::move(*clip);
     }
     status = status_ok;

@@ -1,7 +1,9 @@
 // Loading captures for the commands: BVH, ASF (skeleton only) or AMC (with
-// its ASF), by file extension. Problems are reported on standard error.
+// its ASF), by file extension. Problems are reported on a stream: standard
+// error by default, a per-file buffer when files are loaded in parallel.
 #pragma once
 
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -22,9 +24,12 @@ struct Loaded {
     runtime::Motion motion;     // an ASF alone has a clip of no frames
 };
 
-// Returns nullopt after reporting: diagnostics (status 1), or a usage or
-// I/O problem (status 2), stored in `status`.
-std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status);
+// Returns nullopt after reporting on `reports` (rendered diagnostics and
+// "hal: error: ..." lines): diagnostics (status 1), or a usage or I/O problem
+// (status 2), stored in `status`. Reports nothing else, and touches no other
+// stream, so calls on different threads with different streams are safe.
+std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
+                                  std::ostream& reports = std::cerr);
 
 // The format a path's extension names (any case), if any.
 std::optional<Format> format_of(const std::string& path);

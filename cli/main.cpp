@@ -8,7 +8,7 @@
 #include "diagnostics/render.hpp"
 
 int main(int argc, char** argv) {
-    CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts; read, describe and convert motion capture",
+    CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts; read, describe, convert and analyse motion capture",
                  "hal"};
     app.set_version_flag("--version", "hal 0.1 (notation version 1)");
     app.require_subcommand(1);
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     hal::cli::add_fmt_command(app, status);
     hal::cli::add_info_command(app, status);
     hal::cli::add_convert_command(app, status);
+    hal::cli::add_analyze_command(app, status);
 
     auto is_subcommand = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({}))

@@ -4,36 +4,10 @@
 
 #include <algorithm>
 
+#include "diagnostics/closest_name.hpp"
+
 namespace hal {
 namespace {
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t up = row[j];
-            bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
-// The closest of `names` to `name`, if it is close enough to be a typo.
-std::optional<std::string> closest(std::string_view name, const std::vector<std::string>& names) {
-    std::optional<std::string> best;
-    std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-    for (const std::string& candidate : names) {
-        std::size_t d = edit_distance(name, candidate);
-        if (d < best_distance) best = candidate, best_distance = d;
-    }
-    return best;
-}
 
 std::string joined(const std::vector<std::string>& names) {
     std::string out;
@@ -67,7 +41,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
             if (found == skeleton.end()) {
                 Diagnostic& d = diagnostics.error("E034", file.span_of(name.joint),
                                                   fmt::format("unknown joint '{}' in skeleton '{}'", joint, path));
-                if (auto guess = closest(joint, joint_names))
+                if (auto guess = closest_name(joint, joint_names))
                     d.notes.push_back({fmt::format("did you mean '{}'?", *guess), std::nullopt});
                 continue;
             }

@@ -4,14 +4,18 @@ include(GoogleTest)
 # ---- unit tests (GoogleTest) ----------------------------------------------
 add_executable(hal_unit_tests
   unit/acclaim_corpus_test.cpp
+  unit/analyze_corpus_test.cpp
   unit/acclaim_malformed_test.cpp
   unit/acclaim_test.cpp
   unit/bvh_malformed_test.cpp
   unit/bvh_test.cpp
   unit/checker_test.cpp
   unit/conversion_test.cpp
+  unit/curves_test.cpp
+  unit/cyclic_word_test.cpp
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
+  unit/gait_words_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
   unit/parser_test.cpp
@@ -19,8 +23,11 @@ add_executable(hal_unit_tests
   unit/render_test.cpp
   unit/rotation_test.cpp
   unit/script_writer_test.cpp
+  unit/segments_test.cpp
   unit/skeleton_check_test.cpp
   unit/source_file_test.cpp
+  unit/synthetic_truth_test.cpp
+  unit/track_builder_test.cpp
   unit/unwrap_test.cpp)
 target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE

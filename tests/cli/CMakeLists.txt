@@ -5,9 +5,9 @@ set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(GLOB examples ${src}/examples/*.hal)
 
 # hal_cli_test(NAME ARGS <args...> STATUS <n> [STDOUT re] [STDERR re] [INPUT f]
-#              [COPY from to] [SAME a b] [ABSENT f])
+#              [COPY from to] [SAME a b] [ABSENT f] [EXISTS f...])
 function(hal_cli_test name)
-  cmake_parse_arguments(T "" "STATUS;STDOUT;STDERR;INPUT;ABSENT" "ARGS;COPY;SAME" ${ARGN})
+  cmake_parse_arguments(T "" "STATUS;STDOUT;STDERR;INPUT;ABSENT" "ARGS;COPY;SAME;EXISTS" ${ARGN})
   set(defs -DHAL=$<TARGET_FILE:hal> -DWORKDIR=${work}/${name} -DSTATUS=${T_STATUS})
   string(REPLACE ";" "\\;" args "${T_ARGS}")
   list(APPEND defs "-DARGS=${args}")
@@ -16,7 +16,7 @@ function(hal_cli_test name)
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
   endforeach()
-  foreach(key COPY SAME)
+  foreach(key COPY SAME EXISTS)
     if(T_${key})
       string(REPLACE ";" "\\;" value "${T_${key}}")
       list(APPEND defs "-D${key}=${value}")
@@ -101,8 +101,111 @@ hal_cli_test(convert_skeleton_only ARGS convert ${src}/tests/lang/skeletons/mini
 hal_cli_test(convert_bvh_to_amc ARGS convert ${humanoid} -o out.amc STATUS 2
   STDERR "AMC output needs an ASF skeleton" ABSENT out.amc)
 
+# hal analyze: capture -> script; several inputs make a batch (tests/cli/captures
+# are small captures written by make_captures.py)
+set(captures ${src}/tests/cli/captures)
+set(swing ${captures}/swing.bvh)
+set(steps ${CMAKE_CURRENT_SOURCE_DIR}/analyze_steps.cmake)
+# hal_analyze_steps(NAME MODE <check|jobs> INPUTS <paths...> [OUTPUT path] [SKELETON file] [EXTRA <args...>])
+function(hal_analyze_steps name)
+  cmake_parse_arguments(T "" "MODE;OUTPUT;SKELETON" "INPUTS;EXTRA" ${ARGN})
+  set(defs -DHAL=$<TARGET_FILE:hal> -DWORKDIR=${work}/${name} -DMODE=${T_MODE})
+  foreach(key INPUTS EXTRA)
+    string(REPLACE ";" "\\;" value "${T_${key}}")
+    list(APPEND defs "-D${key}=${value}")
+  endforeach()
+  foreach(key OUTPUT SKELETON)
+    if(DEFINED T_${key})
+      list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${steps})
+endfunction()
+
+hal_cli_test(analyze_help ARGS analyze --help STATUS 0
+  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
+hal_cli_test(analyze_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*analyze")
+hal_cli_test(analyze_bvh_stdout ARGS analyze ${swing} STATUS 0 STDERR "^$"
+  STDOUT "^hal 1\nrate 120\nskeleton \"[^\"]*tests/cli/captures/swing.bvh\"\nmeta source \"${swing}\"\n.*\naction swing\n  Hips\\.Xposition .*\n  LeftKnee\\.Xrotation [^\n]*\\| [BGRY] .*\nend\n$")
+hal_cli_test(analyze_action_from_stem ARGS analyze 9-swing.v2.bvh STATUS 0 STDERR "^$"
+  COPY ${swing} 9-swing.v2.bvh
+  STDOUT "^hal 1\nrate 120\nskeleton \"9-swing.v2.bvh\"\nmeta source \"9-swing.v2.bvh\"\n.*\naction clip_9-swing_v2\n")
+hal_cli_test(analyze_writes_file ARGS analyze ${swing} -o swing.hal STATUS 0 STDOUT "^$" STDERR "^$"
+  EXISTS swing.hal ABSENT swing.hal.hal-tmp)
+hal_cli_test(analyze_options ARGS analyze ${swing} --dof LeftKnee --cutoff 4 --rolloff 0 --min-atom 6f
+                                  --constant-below 1 --decimals 1 --rate 100 STATUS 0 STDERR "^$"
+  STDOUT "^hal 1\nrate 100\n.*lowpass 4 Hz.*rolloff 0\\).*6f.*1 deg.*1 decimal.*\naction swing\n  LeftKnee\\.Zrotation [^\n]*\n  LeftKnee\\.Xrotation +20 \\| [^\n]*[0-9]\\.[0-9][^\n]*\n  LeftKnee\\.Yrotation [^\n]*\nend\n$")
+hal_cli_test(analyze_output_to_folder ARGS analyze ${swing} -o scripts STATUS 0 STDOUT "^$" COPY ${swing} scripts/x.bvh
+  EXISTS scripts/swing.hal)
+hal_cli_test(analyze_never_overwrites_a_capture ARGS analyze ${swing} -o swing.bvh STATUS 2 COPY ${swing} swing.bvh
+  STDERR "^hal: error: -o 'swing.bvh' names a capture: the script is a \\.hal file\n$" SAME swing.bvh ${swing})
+hal_cli_test(analyze_min_atom_seconds ARGS analyze ${swing} --min-atom 0.05s STATUS 0 STDOUT "50ms")
+hal_analyze_steps(analyze_bvh_passes_check MODE check INPUTS ${swing} OUTPUT scripts/swing.hal SKELETON ${swing})
+hal_analyze_steps(analyze_amc_passes_check MODE check INPUTS ${captures}/amc/step.amc OUTPUT step.hal
+  SKELETON ${captures}/amc/step.asf)
+hal_analyze_steps(analyze_amc_with_asf_passes_check MODE check INPUTS ${captures}/amc/step.amc OUTPUT a/b/step.hal
+  SKELETON ${captures}/amc/step.asf EXTRA --asf ${captures}/amc/step.asf)
+hal_cli_test(analyze_bad_min_atom ARGS analyze ${swing} --min-atom 50 STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --min-atom '50' is not a duration: write milliseconds \\(50ms\\), seconds \\(0\\.05s\\) or frames \\(6f\\)\n$")
+hal_cli_test(analyze_negative_min_atom ARGS analyze ${swing} --min-atom -2f STATUS 2 STDERR "--min-atom '-2f' is not a duration")
+hal_cli_test(analyze_bad_dof ARGS analyze ${swing} --dof Hipz STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --dof: unknown joint 'Hipz' \\(did you mean 'Hips'\\?\\)\n$")
+hal_cli_test(analyze_bad_dof_channel ARGS analyze ${swing} --dof Hips.Qrotation STATUS 2
+  STDERR "^hal: error: --dof: joint 'Hips' has no channel 'Qrotation' \\(it has Xposition, Yposition, Zposition, Zrotation, Xrotation, Yrotation\\)\n$")
+hal_cli_test(analyze_bad_cutoff ARGS analyze ${swing} --cutoff 0 STATUS 2 STDERR "^hal: error: --cutoff must be above 0\n$")
+hal_cli_test(analyze_bad_rolloff ARGS analyze ${swing} --rolloff -1 STATUS 2 STDERR "^hal: error: --rolloff must be 0 or more\n$")
+hal_cli_test(analyze_bad_constant_below ARGS analyze ${swing} --constant-below -1 STATUS 2
+  STDERR "^hal: error: --constant-below must be 0 or more\n$")
+hal_cli_test(analyze_bad_decimals ARGS analyze ${swing} --decimals 10 STATUS 2
+  STDERR "^hal: error: --decimals must be from 0 to 9\n$")
+hal_cli_test(analyze_bad_jobs ARGS analyze ${swing} ${captures} -o out --jobs 0 STATUS 2
+  STDERR "^hal: error: --jobs must be at least 1\n$" ABSENT out)
+hal_cli_test(analyze_bad_rate ARGS analyze ${swing} --rate 0 STATUS 2 STDERR "^hal: error: --rate must be above 0")
+hal_cli_test(analyze_no_input ARGS analyze STATUS 2 STDERR "^hal: error: give a capture, a folder or --list FILE\n$")
+hal_cli_test(analyze_missing_file ARGS analyze missing.bvh STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: cannot read 'missing.bvh': No such file or directory\n$")
+hal_cli_test(analyze_unknown_format ARGS analyze ${src}/README.md STATUS 2 STDERR "unknown format")
+hal_cli_test(analyze_skeleton_only ARGS analyze ${src}/tests/lang/skeletons/mini.asf STATUS 2
+  STDERR "is a skeleton without motion: analyze its \\.amc")
+hal_cli_test(analyze_malformed ARGS analyze ${src}/tests/formats/bvh_nan.bvh -o out.hal STATUS 1 STDOUT "^$"
+  STDERR "^[^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n" ABSENT out.hal)
+hal_cli_test(analyze_one_frame ARGS analyze ${humanoid} STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: '[^']*humanoid\\.bvh' has 1 frame: analysis needs at least 2\n$")
+
+# hal analyze, batches
+hal_cli_test(analyze_batch_needs_output ARGS analyze ${swing} ${captures}/sway.bvh STATUS 2
+  STDERR "^hal: error: several inputs need -o DIR, the folder to write their scripts to\n$")
+hal_cli_test(analyze_batch_output_is_a_file ARGS analyze ${captures} -o taken STATUS 2 COPY ${swing} taken
+  STDERR "^hal: error: -o 'taken' is a file: several inputs need a folder\n$")
+hal_cli_test(analyze_batch_same_output ARGS analyze ${swing} ${captures} -o out STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*swing\\.bvh' and '[^']*swing\\.bvh' would both be written to 'out/swing\\.hal'\n$"
+  ABSENT out)
+hal_cli_test(analyze_batch_same_stem ARGS analyze ${swing} swing.bvh -o out STATUS 2 COPY ${swing} swing.bvh
+  STDERR "would both be written to 'out/swing\\.hal'" ABSENT out)
+# --jobs 1: the lines come in the order files finish, here the sorted order
+hal_cli_test(analyze_batch_folder ARGS analyze ${captures} -o out --jobs 1 STATUS 0 STDOUT "^$"
+  STDERR "^\\[1/3\\] [^\n]*amc/step\\.amc: [0-9]+ dofs, [0-9]+ atoms\n\\[2/3\\] [^\n]*sway\\.bvh: [0-9]+ dofs, [0-9]+ atoms\n\\[3/3\\] [^\n]*swing\\.bvh: 9 dofs, [0-9]+ atoms\nfiles      3 \\(3 succeeded, 0 failed\\)\ndofs       31\natoms      [0-9]+\nsamples    [0-9]+ \\(frames × dofs\\)\natom rate  [0-9.]+ atoms per second per dof\nwall time  [^\n]* s, [^\n]* files/s\n$"
+  EXISTS out/amc/step.hal out/sway.hal out/swing.hal)
+hal_cli_test(analyze_batch_quiet ARGS analyze ${captures} -o out --quiet STATUS 0 STDERR "^files      3 \\(3 succeeded")
+hal_cli_test(analyze_batch_partial_failure ARGS analyze ${swing} ${src}/tests/formats/bvh_nan.bvh -o out --jobs 2
+  STATUS 1 EXISTS out/swing.hal ABSENT out/bvh_nan.hal
+  STDERR "\\[[12]/2\\] [^\n]*bvh_nan\\.bvh: failed: [^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n.*files      2 \\(1 succeeded, 1 failed\\)\n.*failed \\(1 of 1\\): [^\n]*bvh_nan\\.bvh\n[^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n 20 \\| ")
+hal_cli_test(analyze_batch_missing_file ARGS analyze ${swing} missing.bvh -o out STATUS 2 EXISTS out/swing.hal
+  STDERR "\\[[12]/2\\] missing\\.bvh: failed: cannot read 'missing\\.bvh': No such file or directory\n.*files      2 \\(1 succeeded, 1 failed\\)\n.*failed \\(1 of 1\\): missing\\.bvh\nhal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/analyze.list "# captures for cli.analyze_list\n\n  ${swing}  \n${captures}/amc\n")
+hal_cli_test(analyze_list ARGS analyze --list ${CMAKE_CURRENT_BINARY_DIR}/analyze.list -o out -q STATUS 0
+  STDERR "^files      2 \\(2 succeeded, 0 failed\\)" EXISTS out/swing.hal out/step.hal ABSENT out/sway.hal)
+hal_cli_test(analyze_list_missing ARGS analyze --list missing.list -o out STATUS 2
+  STDERR "^hal: error: cannot read 'missing.list': No such file or directory\n$")
+hal_analyze_steps(analyze_batch_passes_check MODE check INPUTS ${captures} OUTPUT out)
+hal_analyze_steps(analyze_jobs_same_bytes MODE jobs INPUTS ${swing} ${captures}/sway.bvh ${captures}/amc)
+
 if(EXISTS ${HAL_MOCAP_DIR}/MANIFEST.tsv)
   hal_cli_test(convert_corpus_amc ARGS convert ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc -o 16_01.bvh STATUS 0)
+  hal_analyze_steps(analyze_corpus_amc_passes_check MODE check INPUTS ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc
+    OUTPUT 16_01.hal SKELETON ${HAL_MOCAP_DIR}/cmu-amc/16/16.asf)
+  hal_analyze_steps(analyze_corpus_jobs_same_bytes MODE jobs
+    INPUTS ${HAL_MOCAP_DIR}/cmu-amc/16 ${HAL_MOCAP_DIR}/cmu-bvh/daz-friendly/02/02_03.bvh)
   hal_cli_test(info_corpus_amc ARGS info ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc STATUS 0
     STDOUT "joints    31\nchannels  62\nframes    322\nrate      120 fps \\(AMC stores no rate: 120 assumed, --rate sets it\\)")
 else()

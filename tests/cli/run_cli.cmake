@@ -7,6 +7,9 @@
 #   COPY      "FROM;TO": copy FROM to TO (in WORKDIR) before running
 #   SAME      "A;B": after running, files A and B must be byte-identical
 #   ABSENT    a file that must not exist after running
+#   EXISTS    a ;-list of files that must exist after running
+# WORKDIR starts empty, so no file of an earlier run can pass for this one's.
+file(REMOVE_RECURSE ${WORKDIR})
 if(COPY)
   list(GET COPY 0 from)
   list(GET COPY 1 to)
@@ -41,3 +44,8 @@ endif()
 if(ABSENT AND EXISTS ${WORKDIR}/${ABSENT})
   message(FATAL_ERROR "${ABSENT} should not exist")
 endif()
+foreach(file IN LISTS EXISTS)
+  if(NOT EXISTS ${WORKDIR}/${file})
+    message(FATAL_ERROR "${file} should exist")
+  endif()
+endforeach()

@@ -52,6 +52,30 @@ TEST(Lowpass, RaisedCosineRolloff) {
     for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(out[i], 0.5 * x[i], 1e-9) << i;
 }
 
+// 503 samples: 2·502 has the factor 251, so the curve is continued to 505
+// samples (2·504 = 2^4·3^2·7) by point reflection. Lines still pass exactly;
+// a slow sine keeps its shape, fast ones go.
+TEST(Lowpass, LengthsWithLargePrimeFactorsAreContinued) {
+    const std::size_t m = 503;
+    std::vector<double> line(m), slow(m), noisy(m);
+    for (std::size_t i = 0; i < m; ++i) {
+        double t = static_cast<double>(i) / rate;
+        line[i] = -4 + 0.75 * static_cast<double>(i);
+        slow[i] = 30 * std::sin(2 * pi * 1.1 * t + 0.4) + 2 * t;
+        noisy[i] = slow[i] + 1.5 * std::sin(2 * pi * 17 * t) + 0.8 * std::sin(2 * pi * 43 * t + 1);
+    }
+    EXPECT_LT(max_difference(lowpass(line, rate), line), 1e-10);
+    std::vector<double> out = lowpass(noisy, rate, {6, 0.25});
+    ASSERT_EQ(out.size(), m);
+    // the first sample is kept (the line starts there), and the step its
+    // noise makes fades away from the ends: in the middle third what remains
+    // is below 1% of the noise's amplitude
+    double worst = 0;
+    for (std::size_t i = m / 3; i < 2 * m / 3; ++i) worst = std::max(worst, std::abs(out[i] - slow[i]));
+    EXPECT_LT(worst, 0.023);
+    EXPECT_EQ(out.front(), noisy.front());
+}
+
 TEST(Lowpass, ShortCurvesAreLeftAlone) {
     std::vector<double> two = {1, 5};
     EXPECT_EQ(lowpass(two, rate), two);

@@ -1,0 +1,69 @@
+#include "analyzer/analyze.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/forward_kinematics.hpp"
+
+namespace hal::analyzer {
+namespace {
+
+// The script's rate: the clip's, to 6 significant digits, so that a BVH
+// Frame Time of 0.00833333 reads as rate 120.
+double script_rate(double rate) { return std::stod(fmt::format("{:.6g}", rate)); }
+
+std::string describe(const AnalyzeOptions& o) {
+    std::string artifact = o.segments.unit == SegmentOptions::Unit::frames ? fmt::format("{:g}f", o.segments.artifact)
+                                                                           : fmt::format("{:g}ms", o.segments.artifact);
+    return fmt::format("lowpass {:g} Hz (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
+                       "of peak speed; constant when range <= {:g} deg or {:g} of height; {} decimals",
+                       o.lowpass.cutoff_hz, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
+                       o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
+}
+
+}  // namespace
+
+Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const AnalyzeOptions& options,
+                 const ScriptOrigin& origin) {
+    std::vector<Dof> every;
+    if (dofs.empty()) {
+        every = all_dofs(motion.skeleton);
+        dofs = every;
+    }
+    const double rate = motion.clip.rate();
+    const double height = runtime::skeleton_height(motion.skeleton);
+
+    Analysis result;
+    checked::Script& script = result.script;
+    script.rate = script_rate(rate);
+    script.skeleton = origin.skeleton;
+    if (!origin.source.empty()) script.meta.emplace_back("source", origin.source);
+    script.meta.emplace_back("analysis", describe(options));
+    checked::Action action;
+    action.name = origin.action;
+
+    SegmentOptions segment_options = options.segments;
+    segment_options.min_displacement = std::max(segment_options.min_displacement, min_segment_displacement(options.track.decimals));
+    for (const Curve& curve : curves_of(motion, dofs)) {
+        std::vector<double> filtered = lowpass(curve.values, rate, options.lowpass);
+        double tolerance = curve.dof.kind == checked::ChannelKind::rotation ? options.track.rotation_tolerance
+                                                                             : options.track.translation_tolerance * height;
+        std::vector<Segment> segments;
+        auto [low, high] = std::minmax_element(filtered.begin(), filtered.end());
+        if (filtered.size() >= 2 && *high - *low > tolerance) segments = segment(filtered, rate, segment_options);
+        if (segments.empty()) {
+            action.tracks.push_back(constant_track(curve.dof, filtered, options.track.decimals));
+        } else {
+            action.tracks.push_back(quantitative_track(curve.dof, filtered, segments, options.track.decimals));
+            result.counts.atoms += segments.size();
+        }
+        result.counts.samples += curve.values.size();
+        ++result.counts.dofs;
+    }
+    script.actions.push_back(std::move(action));
+    return result;
+}
+
+}  // namespace hal::analyzer
