@@ -30,16 +30,31 @@ Buffer allocate(std::size_t n) { return Buffer(fftw_alloc_real(n)); }
 // The DST-I plan of each size, made once (FFTW's planner is not
 // thread-safe: a mutex guards it) and run on any thread with fftw_execute_r2r
 // on buffers from fftw_alloc_real (same alignment as the planning buffers).
+// The plans, and FFTW's own memory, are released at exit.
+class Plans {
+public:
+    ~Plans() {
+        for (auto& [size, plan] : plans_) fftw_destroy_plan(plan);
+        fftw_cleanup();
+    }
+    fftw_plan dst(std::size_t size) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        auto it = plans_.find(size);
+        if (it != plans_.end()) return it->second;
+        Buffer in = allocate(size), out = allocate(size);
+        fftw_plan plan = fftw_plan_r2r_1d(static_cast<int>(size), in.get(), out.get(), FFTW_RODFT00, FFTW_ESTIMATE);
+        plans_.emplace(size, plan);
+        return plan;
+    }
+
+private:
+    std::mutex mutex_;
+    std::map<std::size_t, fftw_plan> plans_;
+};
+
 fftw_plan dst_plan(std::size_t size) {
-    static std::mutex mutex;
-    static std::map<std::size_t, fftw_plan> plans;
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = plans.find(size);
-    if (it != plans.end()) return it->second;
-    Buffer in = allocate(size), out = allocate(size);
-    fftw_plan plan = fftw_plan_r2r_1d(static_cast<int>(size), in.get(), out.get(), FFTW_RODFT00, FFTW_ESTIMATE);
-    plans.emplace(size, plan);
-    return plan;
+    static Plans plans;
+    return plans.dst(size);
 }
 
 bool seven_smooth(std::size_t m) {
