@@ -34,6 +34,7 @@ add_subdirectory(diagnostics)
 add_subdirectory(grammar)
 add_subdirectory(runtime)
 add_subdirectory(analyzer)
+add_subdirectory(compiler)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

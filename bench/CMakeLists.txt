@@ -17,6 +17,13 @@ add_executable(hal_bench_analyzer analyzer_bench.cpp)
 target_link_libraries(hal_bench_analyzer PRIVATE hal_analyzer benchmark::benchmark)
 target_compile_definitions(hal_bench_analyzer PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
 
+# Compilation of a 62-DOF script (the analysis of CMU 16_15, or a generated
+# one without the corpus): samples/s (frames × DOFs) for compile_action, the
+# synthesis alone and the sampling alone, both methods.
+add_executable(hal_bench_compiler compiler_bench.cpp)
+target_link_libraries(hal_bench_compiler PRIVATE hal_compiler benchmark::benchmark)
+target_compile_definitions(hal_bench_compiler PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.
 if(HAL_BUILD_TESTS)
@@ -30,4 +37,6 @@ if(HAL_BUILD_TESTS)
     COMMAND hal_bench_runtime --benchmark_min_time=0.01 --benchmark_filter=BM_AmcReadGenerated)
   add_test(NAME bench.analyzer_runs
     COMMAND hal_bench_analyzer --benchmark_min_time=0.01 --benchmark_filter=BM_Segment)
+  add_test(NAME bench.compiler_runs
+    COMMAND hal_bench_compiler --benchmark_min_time=0.01 --benchmark_filter=BM_CompileAction)
 endif()

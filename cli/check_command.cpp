@@ -1,17 +1,13 @@
 // hal check FILE...: parse and check scripts, report every problem.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
 #include "diagnostics/render.hpp"
-#include "grammar/checker.hpp"
-#include "grammar/parser.hpp"
-#include "grammar/skeleton_check.hpp"
-#include "cli/skeleton_channels.hpp"
+#include "cli/script_front_end.hpp"
 
 namespace hal::cli {
 namespace {
@@ -26,20 +22,6 @@ std::string plural(std::size_t n, const char* word) {
     return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
 
-// The tracks against the skeleton the script declares (a path relative to
-// the script's folder), when it declares one.
-void check_skeleton(const ast::Script& script, const SourceFile& file, Diagnostics& diagnostics) {
-    const ast::SkeletonLine* line = skeleton_line(script);
-    if (!line) return;
-    std::filesystem::path path = ast::unquote(line->path);
-    if (path.is_relative() && file.path() != "<stdin>") path = std::filesystem::path(file.path()).parent_path() / path;
-    std::string why;
-    if (std::optional<SkeletonChannels> skeleton = load_skeleton_channels(path.string(), why))
-        check_tracks_against(script, file, *skeleton, diagnostics);
-    else
-        skeleton_unusable(*line, file, why, diagnostics);
-}
-
 int run_check(const CheckOptions& options) {
     bool json = options.format == "json";
     bool io_failed = false;
@@ -52,12 +34,9 @@ int run_check(const CheckOptions& options) {
             io_failed = true;
             continue;
         }
-        const SourceFile& file = *source;
-        Diagnostics diagnostics;
-        ast::Script script = parse(file, diagnostics);
-        check(script, file, diagnostics);
-        if (options.skeleton) check_skeleton(script, file, diagnostics);
-        std::vector<Diagnostic> sorted = diagnostics.sorted();
+        FrontEnd front = run_front_end(std::move(*source), options.skeleton);
+        const SourceFile& file = *front.file;
+        std::vector<Diagnostic> sorted = front.diagnostics.sorted();
         errors += sorted.size();
         failed_files += !sorted.empty();
         if (json) {

@@ -18,6 +18,8 @@ void add_check_command(CLI::App& app, int& status);
 void add_fmt_command(CLI::App& app, int& status);
 void add_info_command(CLI::App& app, int& status);
 void add_convert_command(CLI::App& app, int& status);
+void add_compile_command(CLI::App& app, int& status);
+void add_roundtrip_command(CLI::App& app, int& status);
 void add_analyze_command(CLI::App& app, int& status);
 
 }  // namespace hal::cli

@@ -7,9 +7,8 @@
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
 #include "cli/load_motion.hpp"
+#include "cli/write_motion.hpp"
 #include "diagnostics/render.hpp"
-#include "runtime/acclaim.hpp"
-#include "runtime/bvh.hpp"
 
 namespace hal::cli {
 namespace {
@@ -35,28 +34,11 @@ int run_convert(ConvertOptions& o) {
         render_plain_error(std::cerr, fmt::format("'{}' is a skeleton without motion: convert its .amc", o.input));
         return status_usage;
     }
-    std::string text;
-    if (*target == Format::amc) {
-        if (loaded->format != Format::amc) {
-            render_plain_error(std::cerr, "AMC output needs an ASF skeleton: convert from an .amc file");
-            return status_usage;
-        }
-        text = runtime::write_amc(loaded->motion.skeleton, loaded->motion.clip);
-    } else {
-        std::string problem;
-        std::optional<runtime::Motion> profile = runtime::to_bvh_profile(loaded->motion, problem);
-        if (!profile) {
-            render_plain_error(std::cerr, fmt::format("cannot write '{}' as BVH: {}", o.input, problem));
-            return status_diagnostics;
-        }
-        text = runtime::write_bvh(*profile);
-    }
-    std::string error;
-    if (!write_file_atomically(o.output, text, error)) {
-        render_plain_error(std::cerr, error);
+    if (*target == Format::amc && loaded->format != Format::amc) {
+        render_plain_error(std::cerr, "AMC output needs an ASF skeleton: convert from an .amc file");
         return status_usage;
     }
-    return status_ok;
+    return write_motion(o.output, *target, loaded->motion, o.input);
 }
 
 }  // namespace

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     hal::cli::add_info_command(app, status);
     hal::cli::add_convert_command(app, status);
     hal::cli::add_analyze_command(app, status);
+    hal::cli::add_compile_command(app, status);
+    hal::cli::add_roundtrip_command(app, status);
 
     auto is_subcommand = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({}))

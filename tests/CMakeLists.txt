@@ -7,17 +7,21 @@ add_executable(hal_unit_tests
   unit/analyze_corpus_test.cpp
   unit/acclaim_malformed_test.cpp
   unit/acclaim_test.cpp
+  unit/active_set_qp_test.cpp
   unit/bvh_malformed_test.cpp
   unit/bvh_test.cpp
   unit/checker_test.cpp
+  unit/compiler_fuzz_test.cpp
   unit/conversion_test.cpp
   unit/curves_test.cpp
   unit/cyclic_word_test.cpp
+  unit/fixpoint_test.cpp
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
   unit/gait_words_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
+  unit/paper_synthesis_test.cpp
   unit/parser_test.cpp
   unit/printer_test.cpp
   unit/render_test.cpp
@@ -25,11 +29,12 @@ add_executable(hal_unit_tests
   unit/script_writer_test.cpp
   unit/segments_test.cpp
   unit/skeleton_check_test.cpp
+  unit/smooth_synthesis_test.cpp
   unit/source_file_test.cpp
   unit/synthetic_truth_test.cpp
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer GTest::gtest GTest::gtest_main)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_compiler GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"

@@ -89,6 +89,44 @@ hal_cli_test(info_unknown_format ARGS info ${src}/README.md STATUS 2
   STDERR "unknown format \\(expected .bvh, .asf or .amc\\)")
 hal_cli_test(info_bad_rate ARGS info ${humanoid} --rate 0 STATUS 2 STDERR "--rate must be above 0")
 
+# hal compile: a script to motion, written whole or not at all
+set(scripts ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+hal_cli_test(compile_help ARGS compile --help STATUS 0 STDOUT "--method.*--rate.*--action")
+hal_cli_test(compile_walk ARGS compile ${src}/examples/walk.hal -o walk.bvh STATUS 0 STDOUT "^$" STDERR "^$"
+  EXISTS walk.bvh)
+hal_cli_test(compile_walk_paper ARGS compile ${src}/examples/walk.hal -o walk.bvh --method paper STATUS 0
+  STDERR "^$" EXISTS walk.bvh)
+hal_cli_test(compile_bad_output ARGS compile ${src}/examples/walk.hal -o walk.txt STATUS 2
+  STDERR "^hal: error: 'walk.txt': the output must be a .bvh or .amc file\n$" ABSENT walk.txt)
+hal_cli_test(compile_bad_method ARGS compile ${src}/examples/walk.hal -o walk.bvh --method best STATUS 2
+  STDERR "best" ABSENT walk.bvh)
+hal_cli_test(compile_qualitative ARGS compile ${scripts}/qualitative.hal -o out.bvh STATUS 1
+  STDERR "qualitative.hal:8:3: error\\[E070\\]: track 'RightHip.Xrotation' is qualitative: a word alone cannot be compiled\n"
+  ABSENT out.bvh)
+hal_cli_test(compile_invalid ARGS compile ${src}/tests/lang/five_errors.hal -o out.bvh STATUS 1
+  STDERR "five_errors.hal:[0-9]+:[0-9]+: error" ABSENT out.bvh)
+hal_cli_test(compile_no_skeleton ARGS compile ${scripts}/no_skeleton.hal -o out.bvh STATUS 1
+  STDERR "declares no skeleton: the compiler needs one" ABSENT out.bvh)
+hal_cli_test(compile_unknown_action ARGS compile ${scripts}/two_actions.hal -o out.bvh --action sideways STATUS 2
+  STDERR "has no action 'sideways' \\(it has up, down\\)" ABSENT out.bvh)
+hal_cli_test(compile_second_action ARGS compile ${scripts}/two_actions.hal -o out.bvh --action down STATUS 0
+  EXISTS out.bvh)
+hal_cli_test(compile_amc_needs_asf ARGS compile ${src}/examples/walk.hal -o walk.amc STATUS 2
+  STDERR "AMC output needs an ASF skeleton" ABSENT walk.amc)
+hal_cli_test(compile_missing ARGS compile missing.hal -o out.bvh STATUS 2 STDERR "missing.hal" ABSENT out.bvh)
+
+# hal roundtrip: analyze, compile back, compare
+hal_cli_test(roundtrip_help ARGS roundtrip --help STATUS 0 STDOUT "--method.*--format")
+hal_cli_test(roundtrip_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh STATUS 0
+  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nmethod +smooth\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
+hal_cli_test(roundtrip_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --method paper
+  STATUS 0 STDOUT "^\\{\"file\":[^\n]*\"method\":\"paper\"[^\n]*\"dofs\":\\[\\{\"track\":\"Hips.Xposition\"")
+hal_cli_test(roundtrip_writes_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.bvh STATUS 0
+  EXISTS back.bvh)
+hal_cli_test(roundtrip_bad_output ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.txt STATUS 2
+  STDERR "written as a .bvh file" ABSENT back.txt)
+hal_cli_test(roundtrip_malformed ARGS roundtrip ${src}/tests/formats/bvh_nan.bvh STATUS 1 STDERR "bvh_nan.bvh:20:10: error")
+
 # hal convert: the output is written whole or not at all
 hal_cli_test(convert_help ARGS convert --help STATUS 0 STDOUT "-o,--output.*--asf")
 hal_cli_test(convert_bvh ARGS convert ${humanoid} -o out.bvh STATUS 0 STDOUT "^$" STDERR "^$")

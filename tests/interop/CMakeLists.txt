@@ -28,7 +28,7 @@ set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(written ${CMAKE_CURRENT_BINARY_DIR}/written)
 set(driver ${Python3_EXECUTABLE} ${here}/interop_test.py)
-file(MAKE_DIRECTORY ${work})
+file(MAKE_DIRECTORY ${work} ${written})
 set(mocap ${HAL_MOCAP_DIR})
 
 # The three loads of one file, each a test: interop.load.<tool>.<name>.
@@ -121,3 +121,44 @@ endwhile()
 # ---- 3. the hand-written skeleton in the repository -------------------------
 interop_load_tests(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)
 interop_fk_test(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)
+
+# ---- 4. compiled motion: `hal compile` of the examples, `hal roundtrip` of corpus clips
+# One setup test per file, interop.compiled.<name>, writes written/compiled_<name>.bvh
+# (fixtures interop_compiled, all of them, and interop_compiled.<name>); the loads
+# and our FK against Blender's on that file need interop_compiled.<name>. hal
+# writes the file whole or not at all, and a failed setup test keeps the tests
+# that need it from running, so no file of an earlier run can stand in.
+set(compiled_examples walk wave jump)
+set(compiled_methods smooth paper)
+set(compiled_corpus
+  amc_16_15              cmu-amc/16/16_15.amc
+  bandai_walk_normal_001 bandai-namco/dataset-1/dataset-1_walk_normal_001.bvh)
+
+foreach(example ${compiled_examples})
+  foreach(method ${compiled_methods})
+    set(name ${example}_${method})
+    set(output ${written}/compiled_${name}.bvh)
+    add_test(NAME interop.compiled.${name}
+      COMMAND $<TARGET_FILE:hal> compile ${CMAKE_SOURCE_DIR}/examples/${example}.hal -o ${output} --method ${method})
+    set_tests_properties(interop.compiled.${name} PROPERTIES
+      LABELS interop FIXTURES_SETUP "interop_compiled;interop_compiled.${name}")
+    interop_load_tests(compiled_${name} ${output} FIXTURE interop_compiled.${name})
+    interop_fk_test(compiled_${name} ${output} FIXTURE interop_compiled.${name})
+  endforeach()
+endforeach()
+
+set(list ${compiled_corpus})
+while(list)
+  list(POP_FRONT list clip path)
+  set(source ${mocap}/${path})
+  foreach(method ${compiled_methods})
+    set(name roundtrip_${clip}_${method})
+    set(output ${written}/compiled_${name}.bvh)
+    add_test(NAME interop.compiled.${name}
+      COMMAND ${driver} load ${source} -- $<TARGET_FILE:hal> roundtrip ${source} -o ${output} --method ${method})
+    set_tests_properties(interop.compiled.${name} PROPERTIES
+      LABELS interop SKIP_RETURN_CODE 77 FIXTURES_SETUP "interop_compiled;interop_compiled.${name}")
+    interop_load_tests(compiled_${name} ${output} SOURCE ${source} FIXTURE interop_compiled.${name})
+    interop_fk_test(compiled_${name} ${output} SOURCE ${source} FIXTURE interop_compiled.${name})
+  endforeach()
+endwhile()

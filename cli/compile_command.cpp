@@ -1,0 +1,120 @@
+// hal compile SCRIPT -o OUT.bvh|OUT.amc: make a script move. The script's
+// skeleton (a BVH, or an ASF for AMC output too) gets a clip of the action's
+// curves, one quartic per atom (compiler/compile.hpp), sampled at the
+// script's rate or --rate.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/io.hpp"
+#include "cli/load_motion.hpp"
+#include "cli/script_front_end.hpp"
+#include "cli/write_motion.hpp"
+#include "compiler/compile.hpp"
+#include "diagnostics/render.hpp"
+
+namespace hal::cli {
+namespace {
+
+struct CompileCommandOptions {
+    std::string script, output, action, method = "smooth";
+    double rate = 0;
+};
+
+// E070 on every qualitative track of `action`: a word alone has no durations.
+void check_compilable(const FrontEnd& front, const std::string& action, Diagnostics& diagnostics) {
+    for (const ast::Item& item : front.ast.items) {
+        const ast::Action* a = std::get_if<ast::Action>(&item);
+        if (!a || a->open.name != action) continue;
+        for (const ast::ActionItem& entry : a->items) {
+            const ast::Track* track = std::get_if<ast::Track>(&entry);
+            if (!track || !boost::get<ast::WordBody>(&track->head.body)) continue;
+            const ast::TrackName& name = track->head.name;
+            Diagnostic& d = diagnostics.error(
+                "E070", front.file->span_of(name.joint),
+                fmt::format("track '{}.{}' is qualitative: a word alone cannot be compiled", name.joint, name.channel));
+            d.notes.push_back({"give it atoms (KINETEME DURATION DISPLACEMENT) or a constant value (= VALUE)", std::nullopt});
+        }
+    }
+}
+
+int report(const FrontEnd& front, const Diagnostics& diagnostics) {
+    std::vector<Diagnostic> sorted = diagnostics.sorted();
+    for (const Diagnostic& d : sorted) render_text(std::cerr, *front.file, d);
+    std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
+    return status_diagnostics;
+}
+
+int run_compile(const CompileCommandOptions& o) {
+    std::optional<Format> target = format_of(o.output);
+    if (target != Format::bvh && target != Format::amc) {
+        render_plain_error(std::cerr, fmt::format("'{}': the output must be a .bvh or .amc file", o.output));
+        return status_usage;
+    }
+    std::optional<compiler::Method> method = compiler::method_from_name(o.method);
+    std::optional<SourceFile> source = read_source(o.script);
+    if (!source) return status_usage;
+    FrontEnd front = run_front_end(std::move(*source), true);
+    if (!front.script) return report(front, front.diagnostics);
+    const checked::Script& script = *front.script;
+
+    std::optional<std::filesystem::path> skeleton_path = declared_skeleton(front.ast, *front.file);
+    if (!skeleton_path) {
+        render_plain_error(std::cerr, fmt::format("'{}' declares no skeleton: the compiler needs one (a 'skeleton' line)",
+                                                  o.script));
+        return status_diagnostics;
+    }
+    const checked::Action* action = &script.actions.front();
+    if (!o.action.empty()) {
+        action = nullptr;
+        std::string names;
+        for (const checked::Action& a : script.actions) {
+            if (a.name == o.action) action = &a;
+            names += (names.empty() ? "" : ", ") + a.name;
+        }
+        if (!action) {
+            render_plain_error(std::cerr, fmt::format("'{}' has no action '{}' (it has {})", o.script, o.action, names));
+            return status_usage;
+        }
+    }
+    Diagnostics problems;
+    check_compilable(front, action->name, problems);
+    if (problems.has_errors()) return report(front, problems);
+
+    int status;
+    std::optional<Loaded> skeleton = load_motion(skeleton_path->string(), {}, status);
+    if (!skeleton) return status;
+    if (*target == Format::amc && skeleton->format == Format::bvh) {
+        render_plain_error(std::cerr, "AMC output needs an ASF skeleton: this script's skeleton is a BVH");
+        return status_usage;
+    }
+    compiler::CompileOptions options;
+    options.method = *method;
+    options.rate = o.rate;
+    runtime::Motion motion = compiler::compile_action(script, *action, skeleton->motion.skeleton, options);
+    return write_motion(o.output, *target, motion, o.output);
+}
+
+}  // namespace
+
+void add_compile_command(CLI::App& app, int& status) {
+    auto options = std::make_shared<CompileCommandOptions>();
+    CLI::App* sub = app.add_subcommand("compile", "Compile a script to motion: its skeleton moved by its curves (BVH, or AMC)");
+    sub->add_option("script", options->script, "The .hal script ('-' reads standard input)")->required();
+    sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write (format from the extension)")->required();
+    sub->add_option("--method", options->method, "Synthesis: smooth (whole track, C2; default) or paper (one quartic per atom)")
+        ->check(CLI::IsMember({"paper", "smooth"}));
+    sub->add_option("--rate", options->rate, "Frame rate of the output (default: the script's)")
+        ->check(CLI::PositiveNumber)
+        ->type_name("FPS");
+    sub->add_option("--action", options->action, "The action to compile (default: the first)")->type_name("NAME");
+    sub->footer("The script must check, with its skeleton ('skeleton' line, relative to the script): a BVH, or an\n"
+                "ASF (then .amc output works too). DOFs the action does not name keep their rest value.\n"
+                "The output is written whole or not at all.\n"
+                "Exit status: 0 success, 1 the script has problems (reported file:line:col), 2 usage or I/O error.");
+    sub->callback([options, &status] { status = run_compile(*options); });
+}
+
+}  // namespace hal::cli

@@ -1,0 +1,17 @@
+// Writing motion for the commands: BVH (the writer's profile, by
+// runtime::to_bvh_profile) or AMC, whole or not at all.
+#pragma once
+
+#include <string>
+
+#include "cli/load_motion.hpp"
+#include "runtime/clip.hpp"
+
+namespace hal::cli {
+
+// Writes `motion` to `path` in `format` (bvh or amc; amc needs an ASF
+// skeleton). Problems go to standard error, naming `source` when the motion
+// cannot be put in the BVH profile. Returns the exit status.
+int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source);
+
+}  // namespace hal::cli

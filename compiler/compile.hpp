@@ -1,0 +1,61 @@
+// Checked script -> motion: each track's curve (a synthesis method, one
+// quartic per atom), sampled at the script's rate or any other, into a clip
+// of the script's skeleton. DOFs the action does not name keep their rest
+// value: 0 for rotations, the joint's offset for position channels (which
+// replace the offset's axis, skeleton.hpp).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/paper_synthesis.hpp"
+#include "compiler/smooth_synthesis.hpp"
+#include "compiler/track_curve.hpp"
+#include "grammar/checked.hpp"
+#include "runtime/clip.hpp"
+
+namespace hal::compiler {
+
+enum class Method { paper, smooth };
+
+std::optional<Method> method_from_name(std::string_view name);  // "paper", "smooth"
+std::string_view method_name(Method method);
+
+struct CompileOptions {
+    Method method = Method::smooth;  // docs/compiler.md says why
+    double rate = 0;                 // frames per second of the output; 0: the script's
+    PaperOptions paper;
+    SmoothOptions smooth;
+};
+
+// A synthesis note with the track it is about ("lfemur.rx").
+struct TrackNote {
+    std::string track;
+    SynthesisNote note;
+};
+
+// The clip column a track drives. On failure returns nullopt with `error`
+// saying why ("no joint 'x' in the skeleton", "joint 'x' has no channel 'y'").
+std::optional<std::size_t> column_of(const runtime::Skeleton& skeleton, const checked::Track& track, std::string& error);
+
+// A quantitative or constant track's curve (contract: not qualitative).
+TrackCurve track_curve(const checked::Track& track, double script_rate, const CompileOptions& options,
+                       std::vector<SynthesisNote>* notes = nullptr);
+
+// The action's duration in seconds: its quantitative tracks' common length
+// (0 when it has none).
+double action_seconds(const checked::Action& action, double script_rate);
+
+// Compiles `action` of `script` onto `skeleton`. Contract: every track is on
+// the skeleton (column_of succeeds) and none is qualitative. The clip has
+// floor(duration × rate) + 1 frames, frame f at f / rate seconds.
+runtime::Motion compile_action(const checked::Script& script, const checked::Action& action,
+                               const runtime::Skeleton& skeleton, const CompileOptions& options,
+                               std::vector<TrackNote>* notes = nullptr);
+
+// Samples `curve` at `frames` instants f / rate into out[f * stride].
+void sample(const TrackCurve& curve, double rate, std::size_t frames, double* out, std::size_t stride);
+
+}  // namespace hal::compiler
