@@ -1,6 +1,6 @@
 // A track as a function of time: one quartic polynomial per atom, the
 // synthesis's output (paper_synthesis.hpp, smooth_synthesis.hpp) and what
-// the sampler reads (sampling.hpp).
+// the sampler reads (compile.hpp).
 //
 // Piece k covers t in [start, start + duration] (seconds from the action's
 // start) with x(t) = c[0] + c[1] τ + c[2] τ² + c[3] τ³ + c[4] τ⁴, τ = t - start.
