@@ -19,7 +19,7 @@ namespace hal::cli {
 namespace {
 
 struct CompileCommandOptions {
-    std::string script, output, action, method = "smooth";
+    std::string script, output, action, method = "smooth", ends = "free-translations";
     double rate = 0;
 };
 
@@ -92,6 +92,7 @@ int run_compile(const CompileCommandOptions& o) {
     }
     compiler::CompileOptions options;
     options.method = *method;
+    options.ends = *compiler::ends_from_name(o.ends);
     options.rate = o.rate;
     runtime::Motion motion = compiler::compile_action(script, *action, skeleton->motion.skeleton, options);
     return write_motion(o.output, *target, motion, o.output);
@@ -106,6 +107,11 @@ void add_compile_command(CLI::App& app, int& status) {
     sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write (format from the extension)")->required();
     sub->add_option("--method", options->method, "Synthesis: smooth (whole track, C2; default) or paper (one quartic per atom)")
         ->check(CLI::IsMember({"paper", "smooth"}));
+    sub->add_option("--ends", options->ends,
+                    "Smooth synthesis's track ends: free-translations (default; translation tracks need not start or\n"
+                    "end at rest), rest (every track starts from rest and comes to rest, as the paper's synthesis) or\n"
+                    "free (no track needs to)")
+        ->check(CLI::IsMember({"rest", "free-translations", "free"}));
     sub->add_option("--rate", options->rate, "Frame rate of the output (default: the script's)")
         ->check(CLI::PositiveNumber)
         ->type_name("FPS");

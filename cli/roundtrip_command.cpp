@@ -3,6 +3,7 @@
 // overall, the atom rate and the script's size next to the file's.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -20,11 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RoundtripOptions {
-    std::string input, output, format = "text", method = "smooth", dofs;
+    std::string input, output, format = "text", method = "smooth", ends = "free-translations", dofs;
     LoadOptions load;
     double rate = 0;
     bool rate_given = false;
-    analyzer::AnalyzeOptions analysis;
+    analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
 };
 
 const char* kind_name(checked::ChannelKind k) { return k == checked::ChannelKind::rotation ? "rotation" : "translation"; }
@@ -33,7 +34,10 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
                 std::uintmax_t file_bytes) {
     std::cout << fmt::format("file       {} ({} frames at {:.6g} fps, {} DOFs analysed)\n", o.input, capture.clip.frames,
                              capture.clip.rate(), r.dofs.size());
-    std::cout << fmt::format("method     {}\n", o.method);
+    std::cout << fmt::format("analysis   cutoff {:g} Hz, min swing {:g}, min speed swing {:g}\n",
+                             o.analysis.lowpass.cutoff_hz, o.analysis.segments.min_swing,
+                             o.analysis.segments.min_speed_swing);
+    std::cout << fmt::format("method     {}{}\n", o.method, o.method == "smooth" ? ", ends " + o.ends : "");
     std::cout << fmt::format("script     {} bytes, {:.3g}% of the file's {} bytes\n", r.script.size(),
                              100.0 * static_cast<double>(r.script.size()) / static_cast<double>(file_bytes), file_bytes);
     std::cout << fmt::format("atoms      {} ({:.3g} per DOF-second)\n", r.atoms, r.atoms_per_dof_second());
@@ -52,10 +56,11 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
 void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
                 std::uintmax_t file_bytes) {
     std::cout << fmt::format(
-        "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},"
+        "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},\"min_speed_swing\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},"
         "\"atoms_per_dof_second\":{},\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"max_position\":{},"
         "\"height\":{},\"dofs\":[",
-        json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, r.script.size(), file_bytes, r.atoms,
+        json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, o.ends, o.analysis.lowpass.cutoff_hz,
+        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, r.script.size(), file_bytes, r.atoms,
         r.atoms_per_dof_second(), r.mean_angle, r.max_angle, r.mean_position, r.max_position, r.height);
     for (std::size_t i = 0; i < r.dofs.size(); ++i) {
         const compiler::DofError& e = r.dofs[i];
@@ -65,8 +70,28 @@ void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const
     std::cout << "]}\n";
 }
 
+// The analysis options' values, checked as hal analyze checks them; an empty
+// string when they are usable.
+std::string check_analysis(const analyzer::AnalyzeOptions& a) {
+    if (!(std::isfinite(a.lowpass.cutoff_hz) && a.lowpass.cutoff_hz > 0)) return "--cutoff must be above 0";
+    if (!(std::isfinite(a.segments.min_swing) && a.segments.min_swing >= 0)) return "--min-swing must be 0 or more";
+    if (!(std::isfinite(a.segments.min_speed_swing) && a.segments.min_speed_swing >= 0))
+        return "--min-speed-swing must be 0 or more";
+    return {};
+}
+
 int run_roundtrip(RoundtripOptions& o) {
-    if (o.rate_given) o.load.rate = o.rate;
+    if (std::string problem = check_analysis(o.analysis); !problem.empty()) {
+        render_plain_error(std::cerr, problem);
+        return status_usage;
+    }
+    if (o.rate_given) {
+        if (!(o.rate > 0 && o.rate <= 1e6)) {
+            render_plain_error(std::cerr, "--rate must be above 0 and at most 1000000");
+            return status_usage;
+        }
+        o.load.rate = o.rate;
+    }
     if (!o.output.empty() && format_of(o.output) != Format::bvh) {
         render_plain_error(std::cerr, fmt::format("'{}': the compiled motion is written as a .bvh file", o.output));
         return status_usage;
@@ -92,6 +117,7 @@ int run_roundtrip(RoundtripOptions& o) {
     }
     compiler::CompileOptions compile;
     compile.method = *compiler::method_from_name(o.method);
+    compile.ends = *compiler::ends_from_name(o.ends);
     analyzer::ScriptOrigin origin;
     origin.source = o.input;
     compiler::RoundTrip r = compiler::round_trip(capture, dofs, o.analysis, compile, origin);
@@ -118,10 +144,20 @@ void add_roundtrip_command(CLI::App& app, int& status) {
     sub->add_option("--dof", options->dofs, "DOFs to analyse (as for hal analyze; default: all)")->type_name("SELECTION");
     sub->add_option("--cutoff", options->analysis.lowpass.cutoff_hz,
                     fmt::format("The analysis's low-pass cutoff (default: {})", analyzer::LowpassOptions{}.cutoff_hz))
-        ->check(CLI::PositiveNumber)
         ->type_name("HZ");
+    sub->add_option("--ends", options->ends,
+                    "Smooth synthesis's track ends: free-translations (default), rest or free")
+        ->check(CLI::IsMember({"rest", "free-translations", "free"}));
+    sub->add_option("--min-swing", options->analysis.segments.min_swing,
+                    "The analysis's stroke rule, as for hal analyze (default: 0, off)")
+        ->type_name("F");
+    sub->add_option("--min-speed-swing", options->analysis.segments.min_speed_swing,
+                    "The analysis's speed-bump rule, as for hal analyze (default: 0, off)")
+        ->type_name("F");
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
-    sub->footer("Errors are against the original, unfiltered capture: per DOF over every frame (degrees, or length\n"
+    sub->footer("The analysis is hal analyze's without its two swing rules (the paper's segmentation: the filter and\n"
+                "the 50 ms rule); --min-swing 0.05 --min-speed-swing 0.6 gives hal analyze's defaults.\n"
+                "Errors are against the original, unfiltered capture: per DOF over every frame (degrees, or length\n"
                 "units for translations), and per joint position through forward kinematics.\n"
                 "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.");
     sub->callback([options, rate, &status] {

@@ -13,6 +13,22 @@ std::optional<Method> method_from_name(std::string_view name) {
 
 std::string_view method_name(Method method) { return method == Method::paper ? "paper" : "smooth"; }
 
+std::optional<Ends> ends_from_name(std::string_view name) {
+    if (name == "rest") return Ends::rest;
+    if (name == "free-translations") return Ends::free_translations;
+    if (name == "free") return Ends::free;
+    return std::nullopt;
+}
+
+std::string_view ends_name(Ends ends) {
+    switch (ends) {
+    case Ends::rest: return "rest";
+    case Ends::free_translations: return "free-translations";
+    case Ends::free: break;
+    }
+    return "free";
+}
+
 std::optional<std::size_t> column_of(const runtime::Skeleton& skeleton, const checked::Track& track, std::string& error) {
     int j = skeleton.find(track.joint);
     if (j < 0) {
@@ -35,8 +51,11 @@ TrackCurve track_curve(const checked::Track& track, double script_rate, const Co
         curve.constant = track.initial;
         return curve;
     }
-    return options.method == Method::paper ? paper_curve(track, script_rate, options.paper, notes)
-                                           : smooth_curve(track, script_rate, options.smooth, notes);
+    if (options.method == Method::paper) return paper_curve(track, script_rate, options.paper, notes);
+    SmoothOptions smooth = options.smooth;
+    smooth.free_ends = options.ends == Ends::free ||
+                       (options.ends == Ends::free_translations && track.kind == checked::ChannelKind::translation);
+    return smooth_curve(track, script_rate, smooth, notes);
 }
 
 double action_seconds(const checked::Action& action, double script_rate) {

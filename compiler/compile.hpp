@@ -23,11 +23,24 @@ enum class Method { paper, smooth };
 std::optional<Method> method_from_name(std::string_view name);  // "paper", "smooth"
 std::string_view method_name(Method method);
 
+// The track ends of the smooth method (the paper method always imagines the
+// missing neighbour, paper_synthesis.hpp): `rest` imagines it too — a track
+// starts from rest before a first B or R and comes to rest after a last G or
+// Y; `free` imposes nothing at the ends (SmoothOptions::free_ends);
+// `free_translations`, the default, frees the ends of translation tracks
+// only, since a capture cut in mid-stride does not start or stop travelling
+// (docs/compiler.md, "Track ends", has the measurements).
+enum class Ends { rest, free_translations, free };
+
+std::optional<Ends> ends_from_name(std::string_view name);  // "rest", "free-translations", "free"
+std::string_view ends_name(Ends ends);
+
 struct CompileOptions {
     Method method = Method::smooth;  // docs/compiler.md says why
     double rate = 0;                 // frames per second of the output; 0: the script's
     PaperOptions paper;
-    SmoothOptions smooth;
+    SmoothOptions smooth;            // smooth.free_ends is set per track from `ends`
+    Ends ends = Ends::free_translations;
 };
 
 // A synthesis note with the track it is about ("lfemur.rx").
@@ -40,7 +53,8 @@ struct TrackNote {
 // saying why ("no joint 'x' in the skeleton", "joint 'x' has no channel 'y'").
 std::optional<std::size_t> column_of(const runtime::Skeleton& skeleton, const checked::Track& track, std::string& error);
 
-// A quantitative or constant track's curve (contract: not qualitative).
+// A quantitative or constant track's curve by options.method, with the ends
+// options.ends gives it (contract: not qualitative).
 TrackCurve track_curve(const checked::Track& track, double script_rate, const CompileOptions& options,
                        std::vector<SynthesisNote>* notes = nullptr);
 

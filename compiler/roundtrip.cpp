@@ -8,6 +8,13 @@
 
 namespace hal::compiler {
 
+analyzer::AnalyzeOptions roundtrip_analysis() {
+    analyzer::AnalyzeOptions options;
+    options.segments.min_swing = 0;
+    options.segments.min_speed_swing = 0;
+    return options;
+}
+
 double RoundTrip::atoms_per_dof_second() const {
     return dofs.empty() || seconds <= 0 ? 0 : static_cast<double>(atoms) / (static_cast<double>(dofs.size()) * seconds);
 }

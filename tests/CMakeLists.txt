@@ -11,6 +11,7 @@ add_executable(hal_unit_tests
   unit/bvh_malformed_test.cpp
   unit/bvh_test.cpp
   unit/checker_test.cpp
+  unit/compile_test.cpp
   unit/compiler_fuzz_test.cpp
   unit/conversion_test.cpp
   unit/curves_test.cpp

@@ -1,11 +1,11 @@
 // hal_compiler_table [--cutoff HZ]... [--min-swing F] [--min-speed-swing F]
 //                    [--paper-margin M] [--smooth-margin M] [--continuity N]
-//                    [--free-ends] [--mocap DIR]
+//                    [--ends rest|free-translations|free] [--mocap DIR]
 // The measurement behind docs/compiler.md, a table like the paper's Table 2.
 // For the eight stand-ins of the paper's compression table and the 20 CMU
-// walks of ../shared/mocap/README.md ("Useful sets"), each analysed with the
-// default analyzer options (or another low-pass cutoff or artifact
-// thresholds) and compiled back with both synthesis methods
+// walks of ../shared/mocap/README.md ("Useful sets"), each analysed with
+// hal roundtrip's analysis (compiler::roundtrip_analysis; or another low-pass
+// cutoff or artifact thresholds) and compiled back with both synthesis methods
 // (compiler::round_trip), it prints one markdown row per clip:
 //   frames, rate, atoms, atoms per DOF-second, script size / file size (%),
 //   the paper's Table 2 error for the action a stand-in replaces,
@@ -197,11 +197,15 @@ const compiler::Method methods[] = {compiler::Method::paper, compiler::Method::s
 Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::AnalyzeOptions analysis,
                   const compiler::CompileOptions& compile) {
     analysis.lowpass.cutoff_hz = cutoff;
-    const analyzer::AnalyzeOptions defaults;
-    bool is_default = cutoff == defaults.lowpass.cutoff_hz && analysis.segments.min_swing == defaults.segments.min_swing &&
-                      analysis.segments.min_speed_swing == defaults.segments.min_speed_swing;
+    auto same = [&](const analyzer::AnalyzeOptions& o) {
+        return cutoff == o.lowpass.cutoff_hz && analysis.segments.min_swing == o.segments.min_swing &&
+               analysis.segments.min_speed_swing == o.segments.min_speed_swing;
+    };
     fmt::print("### Analyzer cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}\n\n", cutoff, analysis.segments.min_swing,
-               analysis.segments.min_speed_swing, is_default ? " (the analyzer's defaults)" : " (other analyzer options: defaults)");
+               analysis.segments.min_speed_swing,
+               same(compiler::roundtrip_analysis()) ? " (hal roundtrip's defaults)"
+               : same(analyzer::AnalyzeOptions{}) ? " (hal analyze's defaults)"
+                                                  : "");
     fmt::print("| clip | action | frames | rate | atoms | atoms / DOF-s | script / file | paper's error ° (Table 2) "
                "| mean ° paper | mean ° smooth | max ° paper | max ° smooth | joint pos. % paper | joint pos. % smooth | filtered curve's mean ° |\n");
     fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -302,16 +306,18 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
 
 int usage(const char* argv0) {
     fmt::print(stderr,
-               "usage: {} [--cutoff HZ]... [--min-swing F] [--min-speed-swing F] [--paper-margin M] [--smooth-margin M] [--continuity 0|1|2] [--free-ends] [--mocap DIR]\n"
+               "usage: {} [--cutoff HZ]... [--min-swing F] [--min-speed-swing F] [--paper-margin M] [--smooth-margin M] [--continuity 0|1|2] [--ends E] [--mocap DIR]\n"
                "  --cutoff HZ        the analyzer's low-pass cutoff (default {:g}); repeat for one table each and a summary\n"
-               "  --min-swing F, --min-speed-swing F  the analyzer's artifact thresholds, in [0, 1) (defaults {:g}, {:g})\n"
+               "  --min-swing F, --min-speed-swing F  the analyzer's artifact thresholds, in [0, 1) (defaults {:g}, {:g},\n"
+               "                     hal roundtrip's; hal analyze's are {:g}, {:g})\n"
                "  --paper-margin M   paper synthesis margin, in (0, 0.5] (default {:.4g})\n"
                "  --smooth-margin M  smooth synthesis margin, in (0, 0.5] (default {:g})\n"
                "  --continuity N     smooth synthesis continuity (default {})\n"
-               "  --free-ends        smooth synthesis with free track ends (default: the paper's imagined neighbours)\n",
-               argv0, analyzer::LowpassOptions{}.cutoff_hz, analyzer::SegmentOptions{}.min_swing,
+               "  --ends E           smooth synthesis's track ends: rest, free-translations or free (default {})\n",
+               argv0, analyzer::LowpassOptions{}.cutoff_hz, compiler::roundtrip_analysis().segments.min_swing,
+               compiler::roundtrip_analysis().segments.min_speed_swing, analyzer::SegmentOptions{}.min_swing,
                analyzer::SegmentOptions{}.min_speed_swing, compiler::PaperOptions{}.margin, compiler::SmoothOptions{}.margin,
-               compiler::SmoothOptions{}.continuity);
+               compiler::SmoothOptions{}.continuity, compiler::ends_name(compiler::CompileOptions{}.ends));
     return 2;
 }
 
@@ -322,11 +328,16 @@ int main(int argc, char** argv) {
     if (const char* env = std::getenv("HAL_MOCAP_DIR")) corpus = env;
     std::vector<double> cutoffs;
     compiler::CompileOptions compile;
-    analyzer::AnalyzeOptions analysis;
+    analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (a == "--free-ends") {
-            compile.smooth.free_ends = true;
+        if (a == "--ends" && i + 1 < argc) {
+            std::optional<compiler::Ends> ends = compiler::ends_from_name(argv[++i]);
+            if (!ends) {
+                fmt::print(stderr, "--ends: '{}' is not rest, free-translations or free\n", argv[i]);
+                return 2;
+            }
+            compile.ends = *ends;
             continue;
         }
         bool numeric = a == "--cutoff" || a == "--paper-margin" || a == "--smooth-margin" || a == "--continuity" ||
@@ -389,7 +400,7 @@ int main(int argc, char** argv) {
                std::size(stand_ins), std::size(walks));
     fmt::print("Synthesis options: paper margin {:.4g}; smooth margin {:g}, continuity {}, {} sign points, {}.\n\n",
                compile.paper.margin, compile.smooth.margin, compile.smooth.continuity, compile.smooth.sign_points,
-               compile.smooth.free_ends ? "free ends" : "the paper's ends");
+               compiler::ends_name(compile.ends));
     std::vector<Summary> summaries;
     for (double cutoff : cutoffs) summaries.push_back(run_table(clips, cutoff, analysis, compile));
     if (summaries.size() > 1) {

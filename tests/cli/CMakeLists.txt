@@ -96,6 +96,10 @@ hal_cli_test(compile_walk ARGS compile ${src}/examples/walk.hal -o walk.bvh STAT
   EXISTS walk.bvh)
 hal_cli_test(compile_walk_paper ARGS compile ${src}/examples/walk.hal -o walk.bvh --method paper STATUS 0
   STDERR "^$" EXISTS walk.bvh)
+hal_cli_test(compile_walk_rest_ends ARGS compile ${src}/examples/walk.hal -o walk.bvh --ends rest STATUS 0
+  STDERR "^$" EXISTS walk.bvh)
+hal_cli_test(compile_bad_ends ARGS compile ${src}/examples/walk.hal -o walk.bvh --ends open STATUS 2
+  STDERR "--ends: open not in" ABSENT walk.bvh)
 hal_cli_test(compile_bad_output ARGS compile ${src}/examples/walk.hal -o walk.txt STATUS 2
   STDERR "^hal: error: 'walk.txt': the output must be a .bvh or .amc file\n$" ABSENT walk.txt)
 hal_cli_test(compile_bad_method ARGS compile ${src}/examples/walk.hal -o walk.bvh --method best STATUS 2
@@ -118,9 +122,22 @@ hal_cli_test(compile_missing ARGS compile missing.hal -o out.bvh STATUS 2 STDERR
 # hal roundtrip: analyze, compile back, compare
 hal_cli_test(roundtrip_help ARGS roundtrip --help STATUS 0 STDOUT "--method.*--format")
 hal_cli_test(roundtrip_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh STATUS 0
-  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nmethod +smooth\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
+  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nanalysis +cutoff 4 Hz, min swing 0, min speed swing 0\nmethod +smooth, ends free-translations\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
 hal_cli_test(roundtrip_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --method paper
   STATUS 0 STDOUT "^\\{\"file\":[^\n]*\"method\":\"paper\"[^\n]*\"dofs\":\\[\\{\"track\":\"Hips.Xposition\"")
+hal_cli_test(roundtrip_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 6 --min-swing 0.05
+  --min-speed-swing 0.6 --ends rest STATUS 0
+  STDOUT "\nanalysis +cutoff 6 Hz, min swing 0.05, min speed swing 0.6\nmethod +smooth, ends rest\n")
+hal_cli_test(roundtrip_json_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --ends free
+  STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":4,\"min_swing\":0,\"min_speed_swing\":0,")
+hal_cli_test(roundtrip_bad_min_swing ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --min-swing -1 STATUS 2
+  STDERR "^hal: error: --min-swing must be 0 or more\n$")
+hal_cli_test(roundtrip_bad_cutoff ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 0 STATUS 2
+  STDERR "^hal: error: --cutoff must be above 0\n$")
+hal_cli_test(roundtrip_bad_rate ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --rate -5 STATUS 2
+  STDERR "^hal: error: --rate must be above 0 and at most 1000000\n$")
+hal_cli_test(roundtrip_bad_ends ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --ends none STATUS 2
+  STDERR "--ends: none not in \\{rest,free-translations,free\\}")
 hal_cli_test(roundtrip_writes_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.bvh STATUS 0
   EXISTS back.bvh)
 hal_cli_test(roundtrip_bad_output ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.txt STATUS 2

@@ -3,8 +3,9 @@
 // tracks constant at their value — for every example script and for the
 // analyzer's scripts (default options, every DOF) of the 20 CMU walks listed
 // in ../shared/mocap/README.md, of the seven other stand-ins for the paper's
-// actions there and of a Bandai walk, with both synthesis methods
-// (compiler/compile.hpp), compiled at the script's rate.
+// actions there and of a Bandai walk, and for hal roundtrip's scripts of the
+// 20 walks (compiler::roundtrip_analysis), with both synthesis methods
+// (compiler/compile.hpp, default options), compiled at the script's rate.
 //
 // The analysis used (fixpoint_options). The analyzer's filter and its swing
 // rules exist to remove capture noise; a compiled curve has none, so the
@@ -63,6 +64,7 @@
 
 #include "analyzer/analyze.hpp"
 #include "compiler/compile.hpp"
+#include "compiler/roundtrip.hpp"
 #include "grammar/checker.hpp"
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
@@ -247,18 +249,20 @@ void examples(Method method) {
     expect_fixpoint(tally, std::string("examples, ") + std::string(method_name(method)));
 }
 
-// The analyzer's script (default options, every DOF) of a capture, through the fixpoint.
-void corpus_fixpoint(const runtime::Motion& capture, Method method, const std::string& name, Tally& tally) {
+// The analyzer's script of a capture (every DOF; `source`: hal analyze's
+// defaults, or hal roundtrip's), through the fixpoint.
+void corpus_fixpoint(const runtime::Motion& capture, Method method, const std::string& name, Tally& tally,
+                     const analyzer::AnalyzeOptions& source = {}) {
     ASSERT_GE(capture.clip.frames, 2u) << name;
-    analyzer::Analysis analysis = analyzer::analyze(capture, {}, {}, {});
+    analyzer::Analysis analysis = analyzer::analyze(capture, {}, source, {});
     const checked::Script& script = analysis.script;
     fixpoint(script, script.actions.at(0), capture.skeleton, method, fixpoint_options(script.rate), name, tally);
 }
 
-void walks_fixpoint(Method method) {
+void walks_fixpoint(Method method, const analyzer::AnalyzeOptions& source = {}, const std::string& what = "") {
     Tally tally;
-    for (const char* trial : walks) corpus_fixpoint(load_walk(trial), method, trial, tally);
-    expect_fixpoint(tally, std::string("20 CMU walks, ") + std::string(method_name(method)));
+    for (const char* trial : walks) corpus_fixpoint(load_walk(trial), method, trial, tally, source);
+    expect_fixpoint(tally, std::string("20 CMU walks") + what + ", " + std::string(method_name(method)));
 }
 
 // Other actions and formats: the stand-ins for the paper's eight actions
@@ -286,6 +290,17 @@ TEST(Fixpoint, CorpusWalksSmooth) {
 TEST(Fixpoint, CorpusWalksPaper) {
     HAL_REQUIRE_CORPUS();
     walks_fixpoint(Method::paper);
+}
+
+// The scripts hal roundtrip makes (no swing rules: more and fainter atoms).
+TEST(Fixpoint, CorpusWalksRoundtripAnalysisSmooth) {
+    HAL_REQUIRE_CORPUS();
+    walks_fixpoint(Method::smooth, roundtrip_analysis(), " (hal roundtrip's analysis)");
+}
+
+TEST(Fixpoint, CorpusWalksRoundtripAnalysisPaper) {
+    HAL_REQUIRE_CORPUS();
+    walks_fixpoint(Method::paper, roundtrip_analysis(), " (hal roundtrip's analysis)");
 }
 
 TEST(Fixpoint, CorpusOtherActionsSmooth) {
