@@ -32,40 +32,46 @@ const char* kind_name(checked::ChannelKind k) { return k == checked::ChannelKind
 
 void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
                 std::uintmax_t file_bytes) {
+    const metrics::MotionError& e = r.error;
     std::cout << fmt::format("file       {} ({} frames at {:.6g} fps, {} DOFs analysed)\n", o.input, capture.clip.frames,
-                             capture.clip.rate(), r.dofs.size());
+                             capture.clip.rate(), e.dofs.size());
     std::cout << fmt::format("analysis   cutoff {:g} Hz, min swing {:g}, min speed swing {:g}\n",
                              o.analysis.lowpass.cutoff_hz, o.analysis.segments.min_swing,
                              o.analysis.segments.min_speed_swing);
     std::cout << fmt::format("method     {}{}\n", o.method, o.method == "smooth" ? ", ends " + o.ends : "");
     std::cout << fmt::format("script     {} bytes, {:.3g}% of the file's {} bytes\n", r.script.size(),
                              100.0 * static_cast<double>(r.script.size()) / static_cast<double>(file_bytes), file_bytes);
-    std::cout << fmt::format("atoms      {} ({:.3g} per DOF-second)\n", r.atoms, r.atoms_per_dof_second());
-    std::cout << fmt::format("angles     mean {:.3f} deg, max {:.3f} deg\n", r.mean_angle, r.max_angle);
-    std::cout << fmt::format("positions  mean {:.4g}, max {:.4g} units ({:.3g}%, {:.3g}% of the skeleton's size {:.4g})\n",
-                             r.mean_position, r.max_position, 100 * r.mean_position / r.height,
-                             100 * r.max_position / r.height, r.height);
+    std::cout << fmt::format("atoms      {} ({:.3g} per DOF-second)\n", r.total_atoms, r.atoms_per_dof_second());
+    std::cout << fmt::format("angles     mean {:.3f} deg, max {:.3f} deg\n", e.mean_angle, e.max_angle);
+    std::cout << fmt::format("positions  mean {:.4g}, p99 {:.4g}, max {:.4g} units ({:.3g}%, {:.3g}%, {:.3g}% of the "
+                             "skeleton's size {:.4g})\n",
+                             e.mean_position, e.p99_position, e.max_position, 100 * e.mean_position / e.height,
+                             100 * e.p99_position / e.height, 100 * e.max_position / e.height, e.height);
     std::size_t width = 5;
-    for (const compiler::DofError& e : r.dofs) width = std::max(width, e.track.size());
+    for (const metrics::DofError& d : e.dofs) width = std::max(width, d.track.size());
     std::cout << fmt::format("{:<{}}  atoms      mean       max  unit\n", "track", width);
-    for (const compiler::DofError& e : r.dofs)
-        std::cout << fmt::format("{:<{}}  {:>5}  {:>8.4f}  {:>8.4f}  {}\n", e.track, width, e.atoms, e.mean, e.max,
-                                 e.kind == checked::ChannelKind::rotation ? "deg" : "units");
+    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
+        const metrics::DofError& d = e.dofs[i];
+        std::cout << fmt::format("{:<{}}  {:>5}  {:>8.4f}  {:>8.4f}  {}\n", d.track, width, r.atoms[i], d.mean, d.max,
+                                 d.kind == checked::ChannelKind::rotation ? "deg" : "units");
+    }
 }
 
 void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
                 std::uintmax_t file_bytes) {
+    const metrics::MotionError& e = r.error;
     std::cout << fmt::format(
-        "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},\"min_speed_swing\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},"
-        "\"atoms_per_dof_second\":{},\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"max_position\":{},"
+        "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},"
+        "\"min_speed_swing\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},\"atoms_per_dof_second\":{},"
+        "\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"p99_position\":{},\"max_position\":{},"
         "\"height\":{},\"dofs\":[",
         json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, o.ends, o.analysis.lowpass.cutoff_hz,
-        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, r.script.size(), file_bytes, r.atoms,
-        r.atoms_per_dof_second(), r.mean_angle, r.max_angle, r.mean_position, r.max_position, r.height);
-    for (std::size_t i = 0; i < r.dofs.size(); ++i) {
-        const compiler::DofError& e = r.dofs[i];
+        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, r.script.size(), file_bytes, r.total_atoms,
+        r.atoms_per_dof_second(), e.mean_angle, e.max_angle, e.mean_position, e.p99_position, e.max_position, e.height);
+    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
+        const metrics::DofError& d = e.dofs[i];
         std::cout << fmt::format("{}{{\"track\":{},\"kind\":\"{}\",\"atoms\":{},\"mean\":{},\"max\":{}}}", i ? "," : "",
-                                 json_quote(e.track), kind_name(e.kind), e.atoms, e.mean, e.max);
+                                 json_quote(d.track), kind_name(d.kind), r.atoms[i], d.mean, d.max);
     }
     std::cout << "]}\n";
 }

@@ -8,4 +8,4 @@ add_library(hal_compiler
   smooth_synthesis.cpp
   track_curve.cpp)
 # the round trip analyzes first (roundtrip.hpp)
-target_link_libraries(hal_compiler PUBLIC hal_analyzer hal_runtime hal_grammar Eigen3::Eigen)
+target_link_libraries(hal_compiler PUBLIC hal_analyzer hal_metrics hal_runtime hal_grammar Eigen3::Eigen)

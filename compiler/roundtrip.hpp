@@ -1,12 +1,7 @@
 // The round trip: capture -> analyze -> script -> compile -> clip, compared
 // with the original, unfiltered capture. How much of a capture survives the
-// trip through the notation.
-//
-// Errors are per DOF over every frame: |compiled - captured| in degrees for
-// rotations (on the unwrapped curves) and in length units for translations;
-// and per joint position through forward kinematics (every joint, every
-// frame), in length units and as a fraction of the skeleton's size
-// (runtime::skeleton_height).
+// trip through the notation. The errors are metrics::motion_error's
+// (docs/error_metrics.md), on the analysed DOFs.
 #pragma once
 
 #include <string>
@@ -14,25 +9,17 @@
 
 #include "analyzer/analyze.hpp"
 #include "compiler/compile.hpp"
+#include "metrics/motion_error.hpp"
 
 namespace hal::compiler {
 
-struct DofError {
-    std::string track;  // "lfemur.rx"
-    checked::ChannelKind kind;
-    std::size_t atoms = 0;  // 0 for a constant track
-    double mean = 0, max = 0;
-};
-
 struct RoundTrip {
-    std::string script;              // the analysis, as text
-    runtime::Motion compiled;        // the script compiled back, at the capture's rate
-    std::vector<DofError> dofs;      // in the analysed DOFs' order
-    double mean_angle = 0, max_angle = 0;        // degrees, over every rotation DOF and frame
-    double mean_position = 0, max_position = 0;  // length units, over every joint and frame
-    double height = 0;                            // the skeleton's size
-    std::size_t atoms = 0;
-    double seconds = 0;                           // the clip's duration, (frames - 1) / rate
+    std::string script;                 // the analysis, as text
+    runtime::Motion compiled;           // the script compiled back, at the capture's rate
+    metrics::MotionError error;         // error.dofs in the analysed DOFs' order
+    std::vector<std::size_t> atoms;     // per analysed DOF, 0 for a constant track
+    std::size_t total_atoms = 0;
+    double seconds = 0;                 // the clip's duration, (frames - 1) / rate
     double atoms_per_dof_second() const;
 };
 

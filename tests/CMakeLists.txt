@@ -22,6 +22,7 @@ add_executable(hal_unit_tests
   unit/gait_words_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
+  unit/motion_error_test.cpp
   unit/paper_synthesis_test.cpp
   unit/parser_test.cpp
   unit/printer_test.cpp
@@ -35,7 +36,7 @@ add_executable(hal_unit_tests
   unit/synthetic_truth_test.cpp
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_compiler GTest::gtest GTest::gtest_main)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_compiler hal_metrics GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"

@@ -221,11 +221,11 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
             compiler::CompileOptions options = compile;
             options.method = methods[m];
             r[m] = compiler::round_trip(c.motion, {}, analysis, options, origin);
-            means[m][1].push_back(r[m].mean_angle);
-            positions[m][1].push_back(100 * r[m].mean_position / r[m].height);
+            means[m][1].push_back(r[m].error.mean_angle);
+            positions[m][1].push_back(100 * r[m].error.mean_position / r[m].error.height);
             if (c.stand_in) {
-                means[m][0].push_back(r[m].mean_angle);
-                positions[m][0].push_back(100 * r[m].mean_position / r[m].height);
+                means[m][0].push_back(r[m].error.mean_angle);
+                positions[m][0].push_back(100 * r[m].error.mean_position / r[m].error.height);
             }
         }
         // the same analysis (deterministic), for the curves' continuity and
@@ -254,13 +254,14 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
         }
         double size = 100.0 * static_cast<double>(r[0].script.size()) / static_cast<double>(c.bytes);
         if (c.stand_in) sizes.push_back(size);
-        atoms += static_cast<double>(r[0].atoms);
-        dof_seconds += static_cast<double>(r[0].dofs.size()) * r[0].seconds;
+        atoms += static_cast<double>(r[0].total_atoms);
+        dof_seconds += static_cast<double>(r[0].atoms.size()) * r[0].seconds;
         std::string paper = c.paper_error >= 0 ? fmt::format("{:.3f}", c.paper_error) : "—";
         fmt::print("| {} | {} | {} | {:g} | {} | {:.2f} | {:.2f}% | {} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} | {:.3f} | {:.3f} |\n", c.name,
-                   c.action, c.motion.clip.frames, c.motion.clip.rate(), r[0].atoms, r[0].atoms_per_dof_second(), size, paper,
-                   r[0].mean_angle, r[1].mean_angle, r[0].max_angle, r[1].max_angle, 100 * r[0].mean_position / r[0].height,
-                   100 * r[1].mean_position / r[1].height, filtered);
+                   c.action, c.motion.clip.frames, c.motion.clip.rate(), r[0].total_atoms, r[0].atoms_per_dof_second(), size, paper,
+                   r[0].error.mean_angle, r[1].error.mean_angle, r[0].error.max_angle, r[1].error.max_angle,
+                   100 * r[0].error.mean_position / r[0].error.height,
+                   100 * r[1].error.mean_position / r[1].error.height, filtered);
         std::fflush(stdout);
     }
     Summary s{cutoff, atoms / dof_seconds, median(sizes), {}, {}, {}, {}};
