@@ -36,6 +36,7 @@ add_subdirectory(runtime)
 add_subdirectory(analyzer)
 add_subdirectory(metrics)
 add_subdirectory(compiler)
+add_subdirectory(measures)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

@@ -10,6 +10,7 @@ add_executable(hal_unit_tests
   unit/active_set_qp_test.cpp
   unit/bvh_malformed_test.cpp
   unit/bvh_test.cpp
+  unit/camera_ring_test.cpp
   unit/checker_test.cpp
   unit/compile_test.cpp
   unit/compiler_fuzz_test.cpp
@@ -22,11 +23,13 @@ add_executable(hal_unit_tests
   unit/gait_words_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
+  unit/measures_corpus_test.cpp
   unit/motion_error_test.cpp
   unit/paper_synthesis_test.cpp
   unit/parser_test.cpp
   unit/printer_test.cpp
   unit/render_test.cpp
+  unit/representative_test.cpp
   unit/rotation_test.cpp
   unit/script_writer_test.cpp
   unit/segments_test.cpp
@@ -35,8 +38,9 @@ add_executable(hal_unit_tests
   unit/source_file_test.cpp
   unit/synthetic_truth_test.cpp
   unit/track_builder_test.cpp
-  unit/unwrap_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_compiler hal_metrics GTest::gtest GTest::gtest_main)
+  unit/unwrap_test.cpp
+  unit/view_invariance_test.cpp)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_compiler hal_metrics hal_measures GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"
