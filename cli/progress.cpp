@@ -64,6 +64,12 @@ void Progress::succeeded(const std::string& path, std::size_t dofs, std::size_t 
                                 atoms == 1 ? "" : "s"));
 }
 
+void Progress::succeeded(const std::string& path, const std::string& summary) {
+    std::lock_guard lock(mutex_);
+    ++done_;
+    finished_locked(fmt::format("{}: {}", path, summary));
+}
+
 void Progress::failed(const std::string& path, const std::string& reason) {
     std::lock_guard lock(mutex_);
     ++done_;

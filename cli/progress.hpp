@@ -27,6 +27,7 @@ public:
 
     void started(const std::string& path);
     void succeeded(const std::string& path, std::size_t dofs, std::size_t atoms);
+    void succeeded(const std::string& path, const std::string& summary);  // "[k/N] path: summary"
     void failed(const std::string& path, const std::string& reason);
     // Ends the redrawn line (terminal), so what follows starts on its own line.
     void finish();

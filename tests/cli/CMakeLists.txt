@@ -144,6 +144,19 @@ hal_cli_test(roundtrip_bad_output ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/cap
   STDERR "written as a .bvh file" ABSENT back.txt)
 hal_cli_test(roundtrip_malformed ARGS roundtrip ${src}/tests/formats/bvh_nan.bvh STATUS 1 STDERR "bvh_nan.bvh:20:10: error")
 
+# hal compress-bench: every method over its sweep (docs/compression.md)
+hal_cli_test(compress_bench_help ARGS compress-bench --help STATUS 0 STDOUT "--list.*--format.*--jobs.*Exit status")
+hal_cli_test(compress_bench_run ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q STATUS 0
+  STDOUT "^# hal compress-bench: 1 clips\n.*\n## [^\n]*swing\.bvh \\(120 frames at 120 fps, 9 DOFs, [0-9]+ bytes\\)\n.*\n\\| kinetology \\|.*\n\\| piecewise-linear \\|.*\n\\| uniform-linear \\|.*\n\\| uniform-cubic \\|.*## Table 2\n.*\n\\| swing \\| 4 \\| 120 \\| [0-9.]+% \\|")
+hal_cli_test(compress_bench_json ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json -q STATUS 0
+  STDOUT "^\\{\"clips\":\\[\\{\"file\":[^\n]*\"points\":\\[\\{\"method\":\"kinetology\",\"setting\":\"0.5 Hz, swings 0/0, lossless, smooth\",\"bytes\":[0-9]+,")
+hal_cli_test(compress_bench_writes_file ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q -o report.md
+  STATUS 0 STDOUT "^$" EXISTS report.md)
+hal_cli_test(compress_bench_nothing ARGS compress-bench STATUS 2 STDERR "^hal: error: no capture to compress: give files or --list\n$")
+hal_cli_test(compress_bench_missing_list ARGS compress-bench --list missing.txt STATUS 2 STDERR "missing.txt")
+hal_cli_test(compress_bench_malformed ARGS compress-bench ${src}/tests/formats/bvh_nan.bvh -q STATUS 1
+  STDERR "bvh_nan.bvh:20:10: error")
+
 # hal convert: the output is written whole or not at all
 hal_cli_test(convert_help ARGS convert --help STATUS 0 STDOUT "-o,--output.*--asf")
 hal_cli_test(convert_bvh ARGS convert ${humanoid} -o out.bvh STATUS 0 STDOUT "^$" STDERR "^$")
@@ -267,3 +280,51 @@ else()
   message(WARNING "motion-capture corpus not found at ${HAL_MOCAP_DIR}: the command-line corpus tests are "
                   "not added (set -DHAL_MOCAP_DIR=...)")
 endif()
+
+# hal encode / decode: the binary kineteme codec (docs/codec.md); tests/cli/codec holds
+# tiny.hal and the fixtures made from its encoding: truncated.halb (7 bytes short),
+# corrupt.halb (one payload bit flipped), bad_channel.halb ('Qrotation', CRC recomputed)
+set(codec ${CMAKE_CURRENT_SOURCE_DIR}/codec)
+hal_cli_test(encode_help ARGS encode --help STATUS 0
+  STDOUT "-o,--output.*--value-step DEG.*--translation-step UNITS.*--time-step FRAMES.*--no-skeleton.*Exit status: 0 success, 1 the script has problems \\(reported file:line:col\\) or cannot be\nencoded with these steps, 2 usage or I/O error\\.")
+hal_cli_test(decode_help ARGS decode --help STATUS 0
+  STDOUT "-o,--output.*FILE: byte N: error: MESSAGE.*Exit status: 0 success, 1 the file is corrupt, 2 usage or I/O error\\.")
+hal_cli_test(codec_listed_in_help ARGS --help STATUS 0 STDOUT "encode.*decode")
+foreach(example ${examples})
+  get_filename_component(stem ${example} NAME_WE)
+  set(expect)
+  if(stem STREQUAL "walk")
+    set(expect -DEXPECT=${codec}/walk.expect)
+  endif()
+  add_test(NAME cli.codec_roundtrip_${stem}
+    COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DIN=${example} -DWORKDIR=${work}/codec_roundtrip_${stem}
+            ${expect} -P ${codec}/roundtrip.cmake)
+endforeach()
+hal_cli_test(encode_writes_file ARGS encode ${codec}/tiny.hal -o tiny.halb STATUS 0 STDOUT "^$" STDERR "^$"
+  EXISTS tiny.halb ABSENT tiny.halb.hal-tmp)
+hal_cli_test(decode_to_stdout ARGS decode ${codec}/bad_channel.halb STATUS 1 STDOUT "^$"
+  STDERR "^[^\n]*bad_channel\\.halb: byte 33: error: unknown channel 'Qrotation'\n$")
+hal_cli_test(decode_corrupt ARGS decode ${codec}/corrupt.halb -o out.hal STATUS 1 STDOUT "^$"
+  STDERR "^[^\n]*corrupt\\.halb: byte 69: error: checksum mismatch: stored f45e8301, computed a447d49e\n$" ABSENT out.hal)
+hal_cli_test(decode_truncated ARGS decode ${codec}/truncated.halb -o out.hal STATUS 1
+  STDERR "^[^\n]*truncated\\.halb: byte 66: error: truncated: the header announces 73 bytes, the file has 66\n$"
+  ABSENT out.hal)
+hal_cli_test(decode_failure_keeps_old_output ARGS decode ${codec}/corrupt.halb -o kept.hal STATUS 1
+  COPY ${codec}/tiny.hal kept.hal SAME kept.hal ${codec}/tiny.hal ABSENT kept.hal.hal-tmp)
+hal_cli_test(decode_not_halb ARGS decode ${src}/README.md -o out.hal STATUS 1
+  STDERR "README\\.md: byte 0: error: not a hal binary script \\(no HALB signature\\)\n$" ABSENT out.hal)
+hal_cli_test(decode_stdin ARGS decode - INPUT ${codec}/truncated.halb STATUS 1 STDERR "^<stdin>: byte 66: error: truncated")
+hal_cli_test(encode_bad_script ARGS encode ${src}/tests/lang/e041_b_to_y.hal -o out.halb STATUS 1
+  STDERR "e041_b_to_y\\.hal:[0-9]+:[0-9]+: error\\[E041\\]: .*hal: 1 error\n$" ABSENT out.halb)
+hal_cli_test(encode_missing ARGS encode missing.hal -o out.halb STATUS 2
+  STDERR "^hal: error: cannot read 'missing.hal': No such file or directory\n$" ABSENT out.halb)
+hal_cli_test(decode_missing ARGS decode missing.halb -o out.hal STATUS 2
+  STDERR "^hal: error: cannot read 'missing.halb': No such file or directory\n$" ABSENT out.hal)
+hal_cli_test(encode_needs_output ARGS encode ${codec}/tiny.hal STATUS 2 STDERR "--output is required")
+hal_cli_test(encode_bad_step ARGS encode ${codec}/tiny.hal -o out.halb --value-step 0 STATUS 2
+  STDERR "--value-step" ABSENT out.halb)
+hal_cli_test(encode_lossy ARGS encode ${src}/examples/walk.hal -o walk.halb --value-step 2 --time-step 2 STATUS 0
+  STDERR "^$" EXISTS walk.halb)
+hal_cli_test(encode_lossy_too_coarse ARGS encode ${codec}/tiny.hal -o out.halb --time-step 30 STATUS 1
+  STDERR "^hal: error: [^\n]*tiny\\.hal: track Head\\.Xrotation: time step 30 too coarse: 3 atoms in 1 steps\n$"
+  ABSENT out.halb)
