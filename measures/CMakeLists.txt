@@ -4,6 +4,10 @@
 add_library(hal_measures
   camera_ring.cpp
   compactness.cpp
+  gait_cycle.cpp
+  opensim_mot.cpp
   representative.cpp
+  reproducibility.cpp
+  selectivity.cpp
   view_invariance.cpp)
 target_link_libraries(hal_measures PUBLIC hal_analyzer hal_runtime Eigen3::Eigen)

@@ -24,20 +24,24 @@ add_executable(hal_unit_tests
   unit/fixpoint_test.cpp
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
+  unit/gait_cycle_test.cpp
   unit/gait_words_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
   unit/motion_error_test.cpp
+  unit/opensim_mot_test.cpp
   unit/paper_synthesis_test.cpp
   unit/parser_test.cpp
   unit/printer_test.cpp
   unit/rate_distortion_test.cpp
   unit/render_test.cpp
+  unit/reproducibility_test.cpp
   unit/representative_test.cpp
   unit/rotation_test.cpp
   unit/script_writer_test.cpp
   unit/segments_test.cpp
+  unit/selectivity_test.cpp
   unit/skeleton_check_test.cpp
   unit/smooth_synthesis_test.cpp
   unit/source_file_test.cpp
