@@ -314,16 +314,13 @@ int run_analyze(AnalyzeCommandOptions& o) {
         render_plain_error(std::cerr, problem);
         return status_usage;
     }
-    std::vector<std::string> inputs = o.inputs;
-    if (!o.list.empty()) {
-        std::string error;
-        std::optional<std::vector<std::string>> listed = read_path_list(o.list, error);
-        if (!listed) {
-            render_plain_error(std::cerr, error);
-            return status_usage;
-        }
-        inputs.insert(inputs.end(), listed->begin(), listed->end());
+    std::string error;
+    std::optional<std::vector<std::string>> gathered = inputs_and_list(o.inputs, o.list, error);
+    if (!gathered) {
+        render_plain_error(std::cerr, error);
+        return status_usage;
     }
+    std::vector<std::string> inputs = std::move(*gathered);
     if (inputs.empty()) {
         render_plain_error(std::cerr, o.list.empty() ? "give a capture, a folder or --list FILE"
                                                      : fmt::format("--list '{}' names no file", o.list));

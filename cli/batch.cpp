@@ -44,6 +44,16 @@ std::optional<std::vector<std::string>> read_path_list(const std::string& list, 
     return paths;
 }
 
+std::optional<std::vector<std::string>> inputs_and_list(const std::vector<std::string>& inputs, const std::string& list,
+                                                        std::string& error) {
+    std::vector<std::string> paths = inputs;
+    if (list.empty()) return paths;
+    std::optional<std::vector<std::string>> listed = read_path_list(list, error);
+    if (!listed) return std::nullopt;
+    paths.insert(paths.end(), listed->begin(), listed->end());
+    return paths;
+}
+
 std::optional<std::vector<BatchFile>> plan_batch(const std::vector<std::string>& inputs,
                                                  const std::string& output_folder, std::string& error) {
     const fs::path out = output_folder;

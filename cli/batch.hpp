@@ -20,6 +20,11 @@ struct BatchFile {
 // `error` set.
 std::optional<std::vector<std::string>> read_path_list(const std::string& list, std::string& error);
 
+// `inputs`, then the paths of the list file `list` (none when it is empty).
+// On failure (the list cannot be read) returns nullopt with `error` set.
+std::optional<std::vector<std::string>> inputs_and_list(const std::vector<std::string>& inputs, const std::string& list,
+                                                        std::string& error);
+
 // Every capture the inputs name, with its output under `output_folder`: a
 // folder is searched recursively for .bvh and .amc files (any letter case,
 // sorted by path), each written to the same relative path in

@@ -228,18 +228,16 @@ int run_compress_bench(CompressBenchOptions& o) {
         render_plain_error(std::cerr, "--jobs must be at least 1");
         return status_usage;
     }
-    std::vector<std::string> paths = o.inputs;
-    if (!o.list.empty()) {
-        std::string error;
-        std::optional<std::vector<std::string>> listed = read_path_list(o.list, error);
-        if (!listed) {
-            render_plain_error(std::cerr, error);
-            return status_usage;
-        }
-        paths.insert(paths.end(), listed->begin(), listed->end());
+    std::string error;
+    std::optional<std::vector<std::string>> gathered = inputs_and_list(o.inputs, o.list, error);
+    if (!gathered) {
+        render_plain_error(std::cerr, error);
+        return status_usage;
     }
+    std::vector<std::string> paths = std::move(*gathered);
     if (paths.empty()) {
-        render_plain_error(std::cerr, "no capture to compress: give files or --list");
+        render_plain_error(std::cerr, o.list.empty() ? "no capture to compress: give files or --list"
+                                                     : fmt::format("--list '{}' names no file", o.list));
         return status_usage;
     }
     std::vector<ClipResult> results(paths.size());
@@ -273,7 +271,6 @@ int run_compress_bench(CompressBenchOptions& o) {
     if (o.output.empty()) {
         std::cout << text.str();
     } else {
-        std::string error;
         if (!write_file_atomically(o.output, text.str(), error)) {
             render_plain_error(std::cerr, error);
             return status_usage;
