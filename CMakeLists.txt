@@ -39,6 +39,8 @@ add_subdirectory(compiler)
 add_subdirectory(codec)
 add_subdirectory(compression)
 add_subdirectory(measures)
+add_subdirectory(plot)
+add_subdirectory(figures)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

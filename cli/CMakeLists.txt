@@ -11,6 +11,7 @@ add_executable(hal
   analyze_command.cpp
   compile_command.cpp
   roundtrip_command.cpp
+  measure_command.cpp
   compress_bench_command.cpp
   encode_command.cpp
   decode_command.cpp
@@ -19,6 +20,7 @@ add_executable(hal
   batch.cpp
   progress.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(hal PRIVATE hal_analyzer hal_codec hal_compiler hal_compression hal_grammar hal_runtime CLI11::CLI11 Threads::Threads)
+target_link_libraries(hal PRIVATE hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
+  CLI11::CLI11 Threads::Threads)
 # build/hal, where README's commands call it
 set_target_properties(hal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

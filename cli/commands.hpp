@@ -20,6 +20,7 @@ void add_info_command(CLI::App& app, int& status);
 void add_convert_command(CLI::App& app, int& status);
 void add_compile_command(CLI::App& app, int& status);
 void add_roundtrip_command(CLI::App& app, int& status);
+void add_measure_command(CLI::App& app, int& status);
 void add_analyze_command(CLI::App& app, int& status);
 void add_compress_bench_command(CLI::App& app, int& status);
 void add_encode_command(CLI::App& app, int& status);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     hal::cli::add_analyze_command(app, status);
     hal::cli::add_compile_command(app, status);
     hal::cli::add_roundtrip_command(app, status);
+    hal::cli::add_measure_command(app, status);
     hal::cli::add_compress_bench_command(app, status);
     hal::cli::add_encode_command(app, status);
     hal::cli::add_decode_command(app, status);

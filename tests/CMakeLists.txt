@@ -16,11 +16,12 @@ add_executable(hal_unit_tests
   unit/codec_fuzz_test.cpp
   unit/codec_test.cpp
   unit/compile_test.cpp
-  unit/compiler_fuzz_test.cpp
   unit/compression_baselines_test.cpp
+  unit/compiler_fuzz_test.cpp
   unit/conversion_test.cpp
   unit/curves_test.cpp
   unit/cyclic_word_test.cpp
+  unit/figures_test.cpp
   unit/fixpoint_test.cpp
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
@@ -33,11 +34,13 @@ add_executable(hal_unit_tests
   unit/opensim_mot_test.cpp
   unit/paper_synthesis_test.cpp
   unit/parser_test.cpp
+  unit/plot_axes_test.cpp
+  unit/plot_charts_test.cpp
   unit/printer_test.cpp
   unit/rate_distortion_test.cpp
   unit/render_test.cpp
-  unit/reproducibility_test.cpp
   unit/representative_test.cpp
+  unit/reproducibility_test.cpp
   unit/rotation_test.cpp
   unit/script_writer_test.cpp
   unit/segments_test.cpp
@@ -49,7 +52,8 @@ add_executable(hal_unit_tests
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp
   unit/view_invariance_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression hal_metrics hal_measures GTest::gtest GTest::gtest_main)
+target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
+  hal_figures hal_metrics hal_measures GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"

@@ -328,3 +328,46 @@ hal_cli_test(encode_lossy ARGS encode ${src}/examples/walk.hal -o walk.halb --va
 hal_cli_test(encode_lossy_too_coarse ARGS encode ${codec}/tiny.hal -o out.halb --time-step 30 STATUS 1
   STDERR "^hal: error: [^\n]*tiny\\.hal: track Head\\.Xrotation: time step 30 too coarse: 3 atoms in 1 steps\n$"
   ABSENT out.halb)
+
+# hal measure
+set(captures ${src}/tests/cli/captures)
+hal_cli_test(measure_help ARGS measure --help STATUS 0 STDOUT "cvi.*views.*Exit status: 0 success")
+hal_cli_test(measure_cvi_help ARGS measure cvi --help STATUS 0
+  STDOUT "--joint.*--representation.*--states.*--cameras.*--radius.*--height.*--output.*Fig\\. 4.*Exit status")
+hal_cli_test(measure_views_help ARGS measure views --help STATUS 0 STDOUT "--joints.*Fig\\. 5.*Exit status")
+hal_cli_test(measure_needs_subcommand ARGS measure STATUS 2 STDERR "subcommand is required")
+hal_cli_test(measure_cvi_svg ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee -o knee.svg STATUS 0
+  STDOUT "^file             [^\n]*swing\\.bvh \\(120 frames at 120 fps\\)\njoint            LeftKnee, internal representation, 4-state system\ncameras          8, radius [0-9.]+, height 0\nview-invariance  mean (0\\.(2[5-9]|[3-9][0-9])[0-9]|1\\.000)\ncompactness      mean [0-9]+\\.[0-9][0-9] segments per view\nfigure           knee\\.svg\n$"
+  STDERR "^$" EXISTS knee.svg ABSENT knee.svg.hal-tmp)
+hal_cli_test(measure_cvi_png_json ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee --states 2 --cameras 4
+  --representation external -o knee.png --format json STATUS 0
+  STDOUT "^{\"file\":\"[^\"]*swing\\.bvh\",\"frames\":120,\"rate\":[0-9.]+,\"joint\":\"LeftKnee\",\"representation\":\"external\",\"states\":2,\"cameras\":4,\"radius\":[0-9.]+,\"height\":0,\"mean_invariance\":(0\\.[5-9][0-9]*|1),\"mean_compactness\":[0-9.]+,\"compactness\":\\[[0-9]+,[0-9]+,[0-9]+,[0-9]+\\],\"figure\":\"knee\\.png\"}\n$"
+  EXISTS knee.png)
+hal_cli_test(measure_cvi_amc ARGS measure cvi ${captures}/amc/step.amc --joint lfemur --representation external -o step.svg
+  STATUS 0 STDOUT "joint            lfemur, external representation" EXISTS step.svg)
+hal_cli_test(measure_cvi_bad_extension ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee -o knee.pdf STATUS 2
+  STDOUT "^$" STDERR "^hal: error: 'knee\\.pdf': a figure is written as \\.svg or \\.png\n$" ABSENT knee.pdf)
+hal_cli_test(measure_cvi_unknown_joint ARGS measure cvi ${captures}/swing.bvh --joint Knee -o knee.svg STATUS 2
+  STDOUT "^$" STDERR "^hal: error: unknown joint 'Knee'\n$" ABSENT knee.svg)
+hal_cli_test(measure_cvi_root_has_no_angle ARGS measure cvi ${captures}/swing.bvh --joint Hips -o hips.svg STATUS 2
+  STDERR "^hal: error: joint 'Hips' has no limb angle" ABSENT hips.svg)
+hal_cli_test(measure_cvi_bad_input ARGS measure cvi ${src}/tests/formats/bvh_bom_crlf_error.bvh --joint x -o x.svg
+  STATUS 1 STDOUT "^$" STDERR "bvh_bom_crlf_error\\.bvh:[0-9]+:[0-9]+: error\\[E1[0-9][0-9]\\]" ABSENT x.svg)
+hal_cli_test(measure_cvi_missing_file ARGS measure cvi missing.bvh --joint x -o x.svg STATUS 2
+  STDERR "cannot read 'missing.bvh'" ABSENT x.svg)
+hal_cli_test(measure_cvi_bad_states ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee --states 3 -o k.svg STATUS 2
+  STDERR "--states" ABSENT k.svg)
+hal_cli_test(measure_cvi_no_cameras ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee --cameras 0 -o k.svg STATUS 2
+  STDERR "^hal: error: --cameras must be 1 to 360\n$" ABSENT k.svg)
+hal_cli_test(measure_cvi_needs_output ARGS measure cvi ${captures}/swing.bvh --joint LeftKnee STATUS 2
+  STDERR "--output is required")
+hal_cli_test(measure_views_text ARGS measure views ${captures}/sway.bvh --joints Spine STATUS 0
+  STDOUT "^file     [^\n]*sway\\.bvh \\(45 frames at 60 fps\\); 8 cameras, radius [0-9.]+, height 0\njoint  representation  invariance-2  compactness-2  invariance-4  compactness-4\nSpine  external +[01]\\.[0-9]+ +[0-9.]+ +[01]\\.[0-9]+ +[0-9.]+\nSpine  internal +[01]\\.[0-9]+ +[0-9.]+ +[01]\\.[0-9]+ +[0-9.]+\n$")
+hal_cli_test(measure_views_json_png ARGS measure views ${captures}/sway.bvh --joints Spine --format json -o views.png
+  STATUS 0
+  STDOUT "^{\"file\":\"[^\"]*sway\\.bvh\",\"frames\":45,\"rate\":[0-9.]+,\"cameras\":8,\"radius\":[0-9.]+,\"height\":0,\"joints\":\\[{\"joint\":\"Spine\",\"external\":{\"invariance2\":[0-9.]+,\"compactness2\":[0-9.]+,\"invariance4\":[0-9.]+,\"compactness4\":[0-9.]+},\"internal\":{\"invariance2\":[0-9.]+,\"compactness2\":[0-9.]+,\"invariance4\":[0-9.]+,\"compactness4\":[0-9.]+}}\\],\"figure\":\"views\\.png\"}\n$"
+  EXISTS views.png)
+hal_cli_test(measure_views_unknown_joint ARGS measure views ${captures}/sway.bvh --joints Spine,Tail -o views.svg STATUS 2
+  STDOUT "^$" STDERR "^hal: error: unknown joint 'Tail'\n$" ABSENT views.svg)
+hal_cli_test(measure_views_bad_extension ARGS measure views ${captures}/sway.bvh -o views.jpg STATUS 2
+  STDERR "'views\\.jpg': a figure is written as \\.svg or \\.png" ABSENT views.jpg)
