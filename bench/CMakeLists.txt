@@ -8,21 +8,18 @@ target_link_libraries(hal_bench_front_end PRIVATE hal_grammar benchmark::benchma
 # corpus BVH and AMC (MB/s); forward kinematics of a 31-joint skeleton
 # (frames/s).
 add_executable(hal_bench_runtime acclaim_bench.cpp bvh_bench.cpp fk_bench.cpp)
-target_link_libraries(hal_bench_runtime PRIVATE hal_runtime benchmark::benchmark)
-target_compile_definitions(hal_bench_runtime PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+target_link_libraries(hal_bench_runtime PRIVATE hal_runtime hal_corpus benchmark::benchmark)
 
 # Analysis of the CMU AMC clips: samples/s (frames × DOFs) for analyze()
 # and its steps, files/s end to end.
 add_executable(hal_bench_analyzer analyzer_bench.cpp)
-target_link_libraries(hal_bench_analyzer PRIVATE hal_analyzer benchmark::benchmark)
-target_compile_definitions(hal_bench_analyzer PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+target_link_libraries(hal_bench_analyzer PRIVATE hal_analyzer hal_corpus benchmark::benchmark)
 
 # Compilation of a 62-DOF script (the analysis of CMU 16_15, or a generated
 # one without the corpus): samples/s (frames × DOFs) for compile_action, the
 # synthesis alone and the sampling alone, both methods.
 add_executable(hal_bench_compiler compiler_bench.cpp)
-target_link_libraries(hal_bench_compiler PRIVATE hal_compiler benchmark::benchmark)
-target_compile_definitions(hal_bench_compiler PRIVATE HAL_MOCAP_DIR="${HAL_MOCAP_DIR}")
+target_link_libraries(hal_bench_compiler PRIVATE hal_compiler hal_corpus benchmark::benchmark)
 
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "corpus/corpus.hpp"
 #include "runtime/acclaim.hpp"
 
 namespace {
@@ -90,18 +91,6 @@ const std::string& generated() {
     return text;
 }
 
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) return env;
-    return HAL_MOCAP_DIR;
-}
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 // The largest *.amc of the corpus and the skeleton from its folder's ASF;
 // an empty text when the corpus is absent.
 struct CorpusAmc {
@@ -114,17 +103,17 @@ const CorpusAmc& largest_corpus_amc() {
         CorpusAmc result;
         std::error_code ec;
         std::uintmax_t best = 0;
-        if (fs::is_directory(corpus_dir(), ec))
-            for (const auto& e : fs::recursive_directory_iterator(corpus_dir(), ec))
+        if (fs::is_directory(hal::corpus::dir(), ec))
+            for (const auto& e : fs::recursive_directory_iterator(hal::corpus::dir(), ec))
                 if (e.path().extension() == ".amc" && e.file_size() > best) {
                     best = e.file_size();
                     result.path = e.path().string();
                 }
         if (result.path.empty()) return result;
-        result.text = read_file(result.path);
+        result.text = hal::corpus::read_text(result.path);
         for (const auto& e : fs::directory_iterator(fs::path(result.path).parent_path()))
             if (e.path().extension() == ".asf") {
-                hal::SourceFile file(e.path().string(), read_file(e.path()));
+                hal::SourceFile file(e.path().string(), hal::corpus::read_text(e.path()));
                 hal::Diagnostics diagnostics;
                 result.skeleton = hal::runtime::read_asf(file, diagnostics);
             }

@@ -17,24 +17,12 @@
 
 #include "analyzer/analyze.hpp"
 #include "grammar/script_writer.hpp"
-#include "runtime/acclaim.hpp"
+#include "corpus/corpus.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace hal;
-
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) return env;
-    return HAL_MOCAP_DIR;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct AmcFile {
     fs::path amc, asf;
@@ -43,7 +31,7 @@ struct AmcFile {
 const std::vector<AmcFile>& amc_files() {
     static const std::vector<AmcFile> files = [] {
         std::vector<AmcFile> out;
-        fs::path root = corpus_dir() / "cmu-amc";
+        fs::path root = corpus::dir() / "cmu-amc";
         if (!fs::exists(root)) return out;
         for (const auto& e : fs::recursive_directory_iterator(root))
             if (e.path().extension() == ".amc") {
@@ -56,14 +44,7 @@ const std::vector<AmcFile>& amc_files() {
     return files;
 }
 
-std::optional<runtime::Motion> load(const AmcFile& f) {
-    Diagnostics d;
-    auto skeleton = runtime::read_asf(SourceFile(f.asf.string(), read_text(f.asf)), d);
-    if (!skeleton) return std::nullopt;
-    auto clip = runtime::read_amc(SourceFile(f.amc.string(), read_text(f.amc)), *skeleton, d);
-    if (!clip) return std::nullopt;
-    return runtime::Motion{*skeleton, *clip};
-}
+std::optional<runtime::Motion> load(const AmcFile& f) { return corpus::load_acclaim(f.asf, f.amc); }
 
 const std::vector<runtime::Motion>& motions() {
     static const std::vector<runtime::Motion> all = [] {
@@ -77,7 +58,7 @@ const std::vector<runtime::Motion>& motions() {
 
 bool require_corpus(benchmark::State& state) {
     if (!motions().empty()) return true;
-    state.SkipWithError(("no CMU AMC clips under " + corpus_dir().string() + " (set HAL_MOCAP_DIR)").c_str());
+    state.SkipWithError(("no CMU AMC clips under " + corpus::dir().string() + " (set HAL_MOCAP_DIR)").c_str());
     return false;
 }
 

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "corpus/corpus.hpp"
 #include "runtime/bvh.hpp"
 
 namespace {
@@ -57,11 +58,6 @@ const std::string& generated() {
     return text;
 }
 
-std::filesystem::path corpus_dir() {
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) return env;
-    return HAL_MOCAP_DIR;
-}
-
 // The largest *.bvh of the corpus, or an empty string.
 const std::string& largest_corpus_bvh(std::string* name = nullptr) {
     static std::string text, path;
@@ -70,8 +66,8 @@ const std::string& largest_corpus_bvh(std::string* name = nullptr) {
         looked = true;
         std::error_code ec;
         std::uintmax_t best = 0;
-        if (std::filesystem::is_directory(corpus_dir(), ec))
-            for (const auto& e : std::filesystem::recursive_directory_iterator(corpus_dir(), ec))
+        if (std::filesystem::is_directory(hal::corpus::dir(), ec))
+            for (const auto& e : std::filesystem::recursive_directory_iterator(hal::corpus::dir(), ec))
                 if (e.path().extension() == ".bvh" && e.file_size() > best) {
                     best = e.file_size();
                     path = e.path().string();

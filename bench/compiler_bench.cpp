@@ -20,24 +20,12 @@
 
 #include "analyzer/analyze.hpp"
 #include "compiler/compile.hpp"
-#include "runtime/acclaim.hpp"
+#include "corpus/corpus.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace hal;
-
-fs::path corpus_dir() {
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) return env;
-    return HAL_MOCAP_DIR;
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct Input {
     runtime::Skeleton skeleton;
@@ -47,16 +35,10 @@ struct Input {
 };
 
 std::optional<Input> from_corpus() {
-    fs::path dir = corpus_dir() / "cmu-amc" / "16";
-    if (!fs::exists(dir / "16_15.amc")) return std::nullopt;
-    Diagnostics d;
-    auto skeleton = runtime::read_asf(SourceFile("16.asf", read_text(dir / "16.asf")), d);
-    if (!skeleton) return std::nullopt;
-    auto clip = runtime::read_amc(SourceFile("16_15.amc", read_text(dir / "16_15.amc")), *skeleton, d);
-    if (!clip) return std::nullopt;
-    runtime::Motion motion{*skeleton, *clip};
-    analyzer::Analysis a = analyzer::analyze(motion, {}, {}, {"clip_16_15", "16_15.amc", "16.asf"});
-    return Input{*skeleton, std::move(a.script), "CMU 16_15.amc analysed with the defaults", 0, 0, 0};
+    std::optional<runtime::Motion> motion = corpus::load_cmu_trial("16_15");
+    if (!motion) return std::nullopt;
+    analyzer::Analysis a = analyzer::analyze(*motion, {}, {}, {"clip_16_15", "16_15.amc", "16.asf"});
+    return Input{motion->skeleton, std::move(a.script), "CMU 16_15.amc analysed with the defaults", 0, 0, 0};
 }
 
 // 62 channels: a root with 3 positions and 3 rotations, 18 joints with 3
@@ -103,7 +85,7 @@ Input generated() {
             action.tracks.push_back(std::move(t));
         }
     in.script.actions.push_back(std::move(action));
-    in.origin = "a generated 62-DOF script (no corpus under " + corpus_dir().string() + ")";
+    in.origin = "a generated 62-DOF script (no corpus under " + corpus::dir().string() + ")";
     return in;
 }
 

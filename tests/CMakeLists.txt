@@ -52,7 +52,7 @@ add_executable(hal_unit_tests
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp
   unit/view_invariance_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
+target_link_libraries(hal_unit_tests PRIVATE hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
   hal_figures hal_metrics hal_measures GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"

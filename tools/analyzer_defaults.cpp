@@ -20,33 +20,12 @@
 
 #include "analyzer/analyze.hpp"
 #include "analyzer/cyclic_word.hpp"
-#include "runtime/acclaim.hpp"
+#include "corpus/corpus.hpp"
 
 namespace fs = std::filesystem;
 using namespace hal;
 
 namespace {
-
-const char* const walks[] = {"02_01", "05_01", "06_01", "07_01", "08_01", "10_04", "12_01", "16_15", "26_01", "27_01",
-                             "29_01", "32_01", "35_01", "37_01", "38_01", "39_01", "43_01", "46_01", "49_01", "55_04"};
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::optional<runtime::Motion> load_walk(const fs::path& corpus, const std::string& trial) {
-    std::string subject = trial.substr(0, trial.find('_'));
-    fs::path dir = corpus / "cmu-amc" / subject;
-    Diagnostics d;
-    auto skeleton = runtime::read_asf(SourceFile("asf", read_text(dir / (subject + ".asf"))), d);
-    if (!skeleton) return std::nullopt;
-    auto clip = runtime::read_amc(SourceFile("amc", read_text(dir / (trial + ".amc"))), *skeleton, d);
-    if (!clip) return std::nullopt;
-    return runtime::Motion{*skeleton, *clip};
-}
 
 struct Row {
     double residual_sq = 0;
@@ -104,12 +83,11 @@ void print_row(const std::vector<runtime::Motion>& motions, const analyzer::Anal
 }
 
 int main(int argc, char** argv) {
-    fs::path corpus = HAL_MOCAP_DIR;
     std::vector<runtime::Motion> motions;
-    for (const char* w : walks) {
-        auto m = load_walk(corpus, w);
+    for (const char* w : corpus::walks()) {
+        auto m = corpus::load_cmu_trial(w);
         if (!m) {
-            fmt::print(stderr, "cannot read walk {} under {}\n", w, corpus.string());
+            fmt::print(stderr, "cannot read walk {} under {} (set HAL_MOCAP_DIR)\n", w, corpus::dir().string());
             return 1;
         }
         motions.push_back(std::move(*m));

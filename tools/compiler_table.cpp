@@ -35,7 +35,7 @@
 #include "analyzer/analyze.hpp"
 #include "compiler/compile.hpp"
 #include "compiler/roundtrip.hpp"
-#include "runtime/acclaim.hpp"
+#include "corpus/corpus.hpp"
 
 namespace fs = std::filesystem;
 using namespace hal;
@@ -64,16 +64,6 @@ const ClipSpec stand_ins[] = {
 constexpr double paper_median = 0.823;
 constexpr double paper_median_size = 3.698;
 
-const char* const walks[] = {"02_01", "05_01", "06_01", "07_01", "08_01", "10_04", "12_01", "16_15", "26_01", "27_01",
-                             "29_01", "32_01", "35_01", "37_01", "38_01", "39_01", "43_01", "46_01", "49_01", "55_04"};
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 struct Loaded {
     std::string name, action, amc, asf_name;
     double paper_error = -1;
@@ -82,17 +72,14 @@ struct Loaded {
     std::uintmax_t bytes = 0;
 };
 
-std::optional<Loaded> load(const fs::path& corpus, const std::string& name, const std::string& action, const std::string& amc,
+std::optional<Loaded> load(const fs::path& root, const std::string& name, const std::string& action, const std::string& amc,
                            const std::string& asf, double paper_error, bool stand_in) {
-    Diagnostics d;
-    auto skeleton = runtime::read_asf(SourceFile(asf, read_text(corpus / asf)), d);
-    if (!skeleton) return std::nullopt;
     // every clip here is 120 fps (CMU's 60 fps subjects are not among them; HDM05 is 120)
-    auto clip = runtime::read_amc(SourceFile(amc, read_text(corpus / amc)), *skeleton, d);
-    if (!clip) return std::nullopt;
+    std::optional<runtime::Motion> motion = corpus::load_acclaim(root / asf, root / amc);
+    if (!motion) return std::nullopt;
     std::error_code ec;
-    std::uintmax_t bytes = fs::file_size(corpus / amc, ec);
-    return Loaded{name, action, amc, fs::path(asf).filename().string(), paper_error, stand_in, runtime::Motion{*skeleton, *clip}, ec ? 0 : bytes};
+    std::uintmax_t bytes = fs::file_size(root / amc, ec);
+    return Loaded{name, action, amc, fs::path(asf).filename().string(), paper_error, stand_in, std::move(*motion), ec ? 0 : bytes};
 }
 
 double median(std::vector<double> v) {
@@ -325,8 +312,7 @@ int usage(const char* argv0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    fs::path corpus = HAL_MOCAP_DIR;
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) corpus = env;
+    fs::path root = corpus::dir();
     std::vector<double> cutoffs;
     compiler::CompileOptions compile;
     analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
@@ -346,7 +332,7 @@ int main(int argc, char** argv) {
         if ((numeric || a == "--mocap") && i + 1 < argc) {
             std::string v = argv[++i];
             if (a == "--mocap") {
-                corpus = v;
+                root = v;
                 continue;
             }
             std::size_t used = 0;
@@ -379,26 +365,26 @@ int main(int argc, char** argv) {
 
     std::vector<Loaded> clips;
     for (const ClipSpec& c : stand_ins) {
-        auto l = load(corpus, c.name, c.action, c.amc, c.asf, c.paper_error, true);
+        auto l = load(root, c.name, c.action, c.amc, c.asf, c.paper_error, true);
         if (!l) {
-            fmt::print(stderr, "cannot read {} under {} (set HAL_MOCAP_DIR or --mocap)\n", c.amc, corpus.string());
+            fmt::print(stderr, "cannot read {} under {} (set HAL_MOCAP_DIR or --mocap)\n", c.amc, root.string());
             return 1;
         }
         clips.push_back(std::move(*l));
     }
-    for (const char* w : walks) {
+    for (const char* w : corpus::walks()) {
         std::string trial = w, subject = trial.substr(0, trial.find('_'));
         std::string amc = "cmu-amc/" + subject + "/" + trial + ".amc", asf = "cmu-amc/" + subject + "/" + subject + ".asf";
-        auto l = load(corpus, trial, subject == "37" ? "walk (slow)" : "walk", amc, asf, -1, false);
+        auto l = load(root, trial, subject == "37" ? "walk (slow)" : "walk", amc, asf, -1, false);
         if (!l) {
-            fmt::print(stderr, "cannot read {} under {} (set HAL_MOCAP_DIR or --mocap)\n", amc, corpus.string());
+            fmt::print(stderr, "cannot read {} under {} (set HAL_MOCAP_DIR or --mocap)\n", amc, root.string());
             return 1;
         }
         clips.push_back(std::move(*l));
     }
     fmt::print("## hal_compiler_table: {} stand-ins for the paper's Table 2 and {} CMU walks; all DOFs; errors against the "
                "unfiltered capture\n\n",
-               std::size(stand_ins), std::size(walks));
+               std::size(stand_ins), corpus::walks().size());
     fmt::print("Synthesis options: paper margin {:.4g}; smooth margin {:g}, continuity {}, {} sign points, {}.\n\n",
                compile.paper.margin, compile.smooth.margin, compile.smooth.continuity, compile.smooth.sign_points,
                compiler::ends_name(compile.ends));

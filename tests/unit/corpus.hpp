@@ -3,20 +3,18 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
+
+#include "corpus/corpus.hpp"
 
 namespace hal::test {
 
-inline std::filesystem::path corpus_dir() {
-    if (const char* env = std::getenv("HAL_MOCAP_DIR")) return env;
-    return HAL_MOCAP_DIR;
-}
+inline std::filesystem::path corpus_dir() { return corpus::dir(); }
 
 }  // namespace hal::test
 
 // Skips the test, saying where the corpus was looked for, when it is absent.
 #define HAL_REQUIRE_CORPUS()                                                              \
-    if (!std::filesystem::exists(hal::test::corpus_dir() / "MANIFEST.tsv"))              \
+    if (!hal::corpus::present())                                                         \
     GTEST_SKIP() << "motion-capture corpus not found at " << hal::test::corpus_dir()     \
                  << " (set HAL_MOCAP_DIR)"

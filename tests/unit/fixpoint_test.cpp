@@ -68,14 +68,12 @@
 #include "grammar/checker.hpp"
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
+#include "corpus/corpus.hpp"
 #include "tests/unit/corpus.hpp"
 #include "tests/unit/test_support.hpp"
 
 namespace hal::compiler {
 namespace {
-
-const char* const walks[] = {"02_01", "05_01", "06_01", "07_01", "08_01", "10_04", "12_01", "16_15", "26_01", "27_01",
-                             "29_01", "32_01", "35_01", "37_01", "38_01", "39_01", "43_01", "46_01", "49_01", "55_04"};
 
 analyzer::AnalyzeOptions fixpoint_options(double rate) {
     analyzer::AnalyzeOptions o;
@@ -261,7 +259,7 @@ void corpus_fixpoint(const runtime::Motion& capture, Method method, const std::s
 
 void walks_fixpoint(Method method, const analyzer::AnalyzeOptions& source = {}, const std::string& what = "") {
     Tally tally;
-    for (const char* trial : walks) corpus_fixpoint(load_walk(trial), method, trial, tally, source);
+    for (const char* trial : corpus::walks()) corpus_fixpoint(load_walk(trial), method, trial, tally, source);
     expect_fixpoint(tally, std::string("20 CMU walks") + what + ", " + std::string(method_name(method)));
 }
 

@@ -212,7 +212,7 @@ TEST(GaitCycle, DescribeReportsBadNames) {
 TEST(GaitCycleCorpus, EveryWalkHasACycleBetweenHipFlexionMaxima) {
     HAL_REQUIRE_CORPUS();
     std::string table = "| walk | frames | period (frames) | cycle | length / period |\n|---|---|---|---|---|\n";
-    for (const char* trial : test::twenty_walks) {
+    for (const char* trial : corpus::walks()) {
         runtime::Motion m = test::load_amc_trial(trial);
         DescribeOptions o;
         o.dofs = "lfemur.rx";

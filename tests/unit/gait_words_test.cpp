@@ -12,14 +12,12 @@
 #include "analyzer/analyze.hpp"
 #include "analyzer/cyclic_word.hpp"
 #include "runtime/acclaim.hpp"
+#include "corpus/corpus.hpp"
 #include "tests/unit/corpus.hpp"
 #include "tests/unit/test_support.hpp"
 
 namespace hal::analyzer {
 namespace {
-
-const char* const walks[] = {"02_01", "05_01", "06_01", "07_01", "08_01", "10_04", "12_01", "16_15", "26_01", "27_01",
-                             "29_01", "32_01", "35_01", "37_01", "38_01", "39_01", "43_01", "46_01", "49_01", "55_04"};
 
 runtime::Motion load_walk(const std::string& trial) {
     std::string subject = trial.substr(0, trial.find('_'));
@@ -39,7 +37,7 @@ struct GaitWords {
 
 GaitWords gait_words() {
     GaitWords g;
-    for (const char* trial : walks) {
+    for (const char* trial : corpus::walks()) {
         runtime::Motion m = load_walk(trial);
         std::string error;
         std::optional<std::vector<Dof>> dofs = select_dofs(m.skeleton, "lfemur.rx,ltibia.rx,rfemur.rx,rtibia.rx", error);

@@ -9,14 +9,11 @@
 
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
+#include "corpus/corpus.hpp"
 #include "tests/unit/corpus.hpp"
 #include "tests/unit/test_support.hpp"
 
 namespace hal::test {
-
-inline const char* const twenty_walks[] = {"02_01", "05_01", "06_01", "07_01", "08_01", "10_04", "12_01",
-                                           "16_15", "26_01", "27_01", "29_01", "32_01", "35_01", "37_01",
-                                           "38_01", "39_01", "43_01", "46_01", "49_01", "55_04"};
 
 // cmu-amc/SS/SS_TT.amc with its SS.asf.
 inline runtime::Motion load_amc_trial(const std::string& trial) {

@@ -124,9 +124,9 @@ TEST(Reproducibility, TableOverPerformances) {
 const ReproducibilityTable& walks_table() {
     static const ReproducibilityTable table = [] {
         std::vector<runtime::Motion> motions;
-        for (const char* trial : test::twenty_walks) motions.push_back(test::load_amc_trial(trial));
+        for (const char* trial : corpus::walks()) motions.push_back(test::load_amc_trial(trial));
         std::vector<NamedMotion> named;
-        for (std::size_t i = 0; i < motions.size(); ++i) named.push_back({test::twenty_walks[i], &motions[i]});
+        for (std::size_t i = 0; i < motions.size(); ++i) named.push_back({corpus::walks()[i], &motions[i]});
         std::vector<std::string> problems;
         ReproducibilityTable t = measure_reproducibility(named, {}, problems);
         EXPECT_EQ(problems, std::vector<std::string>{});
