@@ -12,6 +12,7 @@ add_executable(hal
   compile_command.cpp
   roundtrip_command.cpp
   measure_command.cpp
+  measure_tables_command.cpp
   compress_bench_command.cpp
   encode_command.cpp
   decode_command.cpp

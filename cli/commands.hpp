@@ -21,6 +21,8 @@ void add_convert_command(CLI::App& app, int& status);
 void add_compile_command(CLI::App& app, int& status);
 void add_roundtrip_command(CLI::App& app, int& status);
 void add_measure_command(CLI::App& app, int& status);
+// hal measure reproducibility and hal measure selectivity, under `measure`.
+void add_measure_table_commands(CLI::App& measure, int& status);
 void add_analyze_command(CLI::App& app, int& status);
 void add_compress_bench_command(CLI::App& app, int& status);
 void add_encode_command(CLI::App& app, int& status);

@@ -338,6 +338,8 @@ void add_measure_command(CLI::App& app, int& status) {
         status = run_views(*views);
         plot::release_caches();
     });
+
+    add_measure_table_commands(*measure, status);
 }
 
 }  // namespace hal::cli

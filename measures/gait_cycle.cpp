@@ -135,7 +135,7 @@ std::optional<PerformanceDescription> describe(const runtime::Motion& motion, st
         c.lowpass = options.analysis.lowpass;
         p.cycle = find_gait_cycle(motion, options.cycle_dof, c, error);
         if (!p.cycle) {
-            if (error.empty()) error = p.name + ": no gait cycle found on " + options.cycle_dof;
+            if (error.empty()) error = "no gait cycle found on " + options.cycle_dof;
             return std::nullopt;
         }
     }

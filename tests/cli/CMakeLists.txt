@@ -371,3 +371,23 @@ hal_cli_test(measure_views_unknown_joint ARGS measure views ${captures}/sway.bvh
   STDOUT "^$" STDERR "^hal: error: unknown joint 'Tail'\n$" ABSENT views.svg)
 hal_cli_test(measure_views_bad_extension ARGS measure views ${captures}/sway.bvh -o views.jpg STATUS 2
   STDERR "'views\\.jpg': a figure is written as \\.svg or \\.png" ABSENT views.jpg)
+
+# hal measure reproducibility / selectivity: one performance twice shares every word
+# (reproducibility exactly 1) and differs by nothing (0%)
+hal_cli_test(measure_reproducibility_help ARGS measure reproducibility --help STATUS 0
+  STDOUT "--dof.*--cycle-dof.*--whole.*--figure.*Exit status")
+hal_cli_test(measure_reproducibility_identical ARGS measure reproducibility ${captures}/swing.bvh ${captures}/swing.bvh
+  --whole --figure rep.svg STATUS 0 EXISTS rep.svg
+  STDOUT "^2 performers: swing, swing\n.*\n\\| LeftKnee\\.Xrotation \\| GRYBGRYB \\| 2 of 2 \\| 1\\.000 \\| BGRYBGRY \\(2 of 2\\) \\| 1\\.000 \\|  \\|\n")
+hal_cli_test(measure_reproducibility_no_cycle_dof ARGS measure reproducibility ${captures}/swing.bvh STATUS 1
+  STDERR "^hal: error: swing: unknown joint 'lfemur'\n$")
+hal_cli_test(measure_reproducibility_nothing ARGS measure reproducibility STATUS 2
+  STDERR "^hal: error: no performance to compare: give captures or --list\n$")
+hal_cli_test(measure_reproducibility_bad_figure ARGS measure reproducibility ${captures}/swing.bvh --whole --figure rep.jpg
+  STATUS 2 STDERR "'rep\\.jpg': a figure is written as \\.svg or \\.png" ABSENT rep.jpg)
+hal_cli_test(measure_selectivity_identical ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
+  -o sel.md STATUS 0 STDOUT "^$" EXISTS sel.md)
+hal_cli_test(measure_selectivity_stdout ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole STATUS 0
+  STDOUT "\\| swing / swing \\| 9 of 9 \\| 0 0 0 0 0 0 0 0 0 \\| 17 \\| 0 \\| 0\\.0% \\| 0\\.0% \\|")
+hal_cli_test(measure_selectivity_bad_cycle ARGS measure selectivity ${captures}/swing.bvh --whole --shortest-cycle 3
+  STATUS 2 STDERR "^hal: error: --shortest-cycle must be above 0 and below --longest-cycle\n$")
