@@ -21,6 +21,7 @@
 #include "compiler/roundtrip.hpp"
 #include "compression/rate_distortion.hpp"
 #include "diagnostics/render.hpp"
+#include "plot/line_chart.hpp"
 
 namespace hal::cli {
 namespace {
@@ -38,7 +39,7 @@ constexpr double compared_percents[] = {0.5, 0.7, 1, 1.5, 2, 3, 4, 5};
 
 struct CompressBenchOptions {
     std::vector<std::string> inputs;
-    std::string list, format = "text", output;
+    std::string list, format = "text", output, plots, plot_format = "svg";
     LoadOptions load;
     double rate = 0;
     bool rate_given = false;
@@ -216,6 +217,38 @@ void print_json(std::ostream& out, const std::vector<std::string>& paths, const 
     out << "]}\n";
 }
 
+// One clip's rate–distortion figure: every method's curve, size (% of the
+// file, log) against mean angle error (degrees, log), like the paper's
+// Figs. 14-15, with the kinetology codec at hal roundtrip's defaults marked.
+bool draw_curves(const std::string& path, const ClipResult& r, std::string& error) {
+    const compression::Capture& c = *r.capture;
+    plot::LineChart chart;
+    chart.title = fmt::format("{}: size against error", c.name);
+    chart.x_title = "size, % of the capture file";
+    chart.y_title = "mean angle error, degrees";
+    chart.log_x = chart.log_y = true;
+    for (std::size_t m = 0; m < r.fronts.size(); ++m) {
+        plot::Series series;
+        series.name = std::string(method_name(all_methods[m]));
+        for (const Point& p : r.fronts[m]) {
+            series.x.push_back(p.percent_of_file(c));
+            series.y.push_back(p.error.mean_angle);
+        }
+        chart.series.push_back(std::move(series));
+    }
+    if (r.reference) {
+        plot::Series point;
+        point.name = "kinetology, hal roundtrip's defaults";
+        point.line = false;
+        point.x = {r.reference->percent_of_file(c)};
+        point.y = {r.reference->error.mean_angle};
+        chart.series.push_back(std::move(point));
+    }
+    plot::Canvas canvas(720, 480);
+    plot::draw_line_chart(canvas, chart, {0, 0, 720, 480});
+    return canvas.write(path, error);
+}
+
 int run_compress_bench(CompressBenchOptions& o) {
     if (o.rate_given) {
         if (!(o.rate > 0 && o.rate <= 1e6)) {
@@ -265,6 +298,20 @@ int run_compress_bench(CompressBenchOptions& o) {
         std::cerr << r.reports;
         status = std::max(status, r.status);
     }
+    if (!o.plots.empty()) {
+        std::error_code ec;
+        fs::create_directories(o.plots, ec);
+        for (const ClipResult& r : results) {
+            if (!r.capture) continue;
+            std::string error;
+            if (ec || !draw_curves((fs::path(o.plots) / (r.capture->name + "." + o.plot_format)).string(), r, error)) {
+                render_plain_error(std::cerr, ec ? fmt::format("cannot create '{}': {}", o.plots, ec.message()) : error);
+                plot::release_caches();
+                return status_usage;
+            }
+        }
+        plot::release_caches();
+    }
     std::ostringstream text;
     if (o.format == "json") print_json(text, paths, results);
     else print_text(text, paths, results);
@@ -293,6 +340,11 @@ void add_compress_bench_command(CLI::App& app, int& status) {
         ->type_name("FILE");
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")
                             ->type_name("FPS");
+    sub->add_option("--plots", options->plots,
+                    "Also draw each clip's curves (size against error, like the paper's Figs. 14-15) as DIR/CLIP.svg")
+        ->type_name("DIR");
+    sub->add_option("--plot-format", options->plot_format, "The figures' format: svg (default) or png")
+        ->check(CLI::IsMember({"svg", "png"}));
     sub->add_option("--format", options->format, "Report: text (markdown tables) or json (every point)")
         ->check(CLI::IsMember({"text", "json"}));
     sub->add_option("-j,--jobs", options->jobs, "Clips measured at once (default: the hardware threads)")->type_name("N");

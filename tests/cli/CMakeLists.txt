@@ -391,3 +391,9 @@ hal_cli_test(measure_selectivity_stdout ARGS measure selectivity ${captures}/swi
   STDOUT "\\| swing / swing \\| 9 of 9 \\| 0 0 0 0 0 0 0 0 0 \\| 17 \\| 0 \\| 0\\.0% \\| 0\\.0% \\|")
 hal_cli_test(measure_selectivity_bad_cycle ARGS measure selectivity ${captures}/swing.bvh --whole --shortest-cycle 3
   STATUS 2 STDERR "^hal: error: --shortest-cycle must be above 0 and below --longest-cycle\n$")
+
+# hal compress-bench --plots: one figure per clip
+hal_cli_test(compress_bench_plots ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q --plots curves
+  --plot-format png -o report.md STATUS 0 EXISTS curves/swing.png)
+hal_cli_test(compress_bench_bad_plot_format ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q
+  --plots curves --plot-format pdf STATUS 2 STDERR "--plot-format: pdf not in \\{svg,png\\}" ABSENT curves)
