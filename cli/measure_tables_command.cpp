@@ -27,6 +27,7 @@ struct TableCommandOptions {
     std::vector<std::string> inputs;
     std::string list, output, figure, dofs = "all", cycle_dof = "lfemur.rx";
     bool whole = false;
+    std::size_t skip = 0;  // frames dropped at the start of every input
     LoadOptions load;
     measures::GaitCycleOptions cycle;
 };
@@ -54,8 +55,15 @@ std::optional<Performances> load_all(const TableCommandOptions& o, int& status) 
     for (const std::string& path : *paths) {
         std::optional<Loaded> loaded = load_motion(path, o.load, status);
         if (!loaded) return std::nullopt;
-        if (loaded->format == Format::asf || loaded->motion.clip.frames < 2) {
-            render_plain_error(std::cerr, fmt::format("'{}' has no motion to measure (at least 2 frames)", path));
+        runtime::Clip& clip = loaded->motion.clip;
+        if (o.skip > 0 && loaded->format != Format::asf) {
+            std::size_t drop = std::min(o.skip, clip.frames);
+            clip.values.erase(clip.values.begin(), clip.values.begin() + static_cast<std::ptrdiff_t>(drop * clip.channels));
+            clip.frames -= drop;
+        }
+        if (loaded->format == Format::asf || clip.frames < 2) {
+            render_plain_error(std::cerr, fmt::format("'{}' has no motion to measure (at least 2 frames{})", path,
+                                                      o.skip ? fmt::format(" after --skip {}", o.skip) : ""));
             status = loaded->format == Format::asf ? status_usage : status_diagnostics;
             return std::nullopt;
         }
@@ -170,6 +178,9 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
     sub->add_option("--longest-cycle", o.cycle.longest, fmt::format("Longest cycle searched, seconds (default: {:g})",
                                                                     measures::GaitCycleOptions{}.longest))
         ->type_name("S");
+    sub->add_option("--skip", o.skip,
+                    "Drop the first N frames of every input (CMU's daz-friendly BVHs start with a T-pose frame)")
+        ->type_name("N");
     sub->add_option("-o,--output", o.output, "Write the table here (default: standard output)")->type_name("OUT");
 }
 

@@ -397,3 +397,5 @@ hal_cli_test(compress_bench_plots ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR
   --plot-format png -o report.md STATUS 0 EXISTS curves/swing.png)
 hal_cli_test(compress_bench_bad_plot_format ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q
   --plots curves --plot-format pdf STATUS 2 STDERR "--plot-format: pdf not in \\{svg,png\\}" ABSENT curves)
+hal_cli_test(measure_selectivity_skip_all ARGS measure selectivity ${captures}/swing.bvh --whole --skip 200 STATUS 1
+  STDERR "^hal: error: '[^']*swing\\.bvh' has no motion to measure \\(at least 2 frames after --skip 200\\)\n$")
