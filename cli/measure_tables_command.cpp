@@ -16,7 +16,9 @@
 #include "diagnostics/render.hpp"
 #include "measures/reproducibility.hpp"
 #include "measures/selectivity.hpp"
+#include "figures/atom_bars.hpp"
 #include "plot/bar_chart.hpp"
+#include "runtime/skeleton.hpp"
 
 namespace hal::cli {
 namespace {
@@ -143,7 +145,41 @@ int run_reproducibility(const TableCommandOptions& o) {
     return o.figure.empty() ? status_ok : draw_reproducibility(o.figure, t);
 }
 
+// The performances' descriptions as atom bars (the paper's Figs. 9-10): one
+// row per performance and DOF, "PERFORMANCE.DOF". Contract: one rate.
+int draw_descriptions(const std::string& path, const std::vector<measures::PerformanceDescription>& described) {
+    checked::Action action{"descriptions", {}};
+    for (const measures::PerformanceDescription& p : described)
+        for (std::size_t i = 0; i < p.dofs.size(); ++i) {
+            checked::Track t;
+            t.joint = p.name;
+            t.channel = p.dofs[i];
+            std::string channel = p.dofs[i].substr(p.dofs[i].rfind('.') + 1);
+            std::optional<runtime::ChannelType> type = runtime::channel_from_bvh_name(channel);
+            if (!type) type = runtime::channel_from_asf_name(channel);
+            t.kind = type && !runtime::is_rotation(*type) ? checked::ChannelKind::translation : checked::ChannelKind::rotation;
+            t.atoms = p.cuts[i].atoms;
+            t.form = t.atoms.empty() ? checked::TrackForm::constant : checked::TrackForm::quantitative;
+            for (const checked::Atom& a : t.atoms) t.word.push_back(a.kineteme);
+            action.tracks.push_back(std::move(t));
+        }
+    figures::AtomBarsLayout layout = figures::atom_bars_layout(action, described.front().rate);
+    plot::Canvas canvas(layout.width, layout.height);
+    figures::draw_atom_bars(canvas, action,
+                            described.front().cycle ? "One gait cycle of each performance" : "Each performance", layout);
+    std::string error;
+    if (!canvas.write(path, error)) {
+        render_plain_error(std::cerr, error);
+        return status_usage;
+    }
+    return status_ok;
+}
+
 int run_selectivity(const TableCommandOptions& o) {
+    if (!o.figure.empty() && !plot::image_format_of(o.figure)) {
+        render_plain_error(std::cerr, fmt::format("'{}': a figure is written as .svg or .png", o.figure));
+        return status_usage;
+    }
     if (!check_cycle(o)) return status_usage;
     int status = status_ok;
     std::optional<Performances> p = load_all(o, status);
@@ -159,8 +195,17 @@ int run_selectivity(const TableCommandOptions& o) {
         }
         described.push_back(std::move(*d));
     }
+    if (!o.figure.empty())
+        for (const measures::PerformanceDescription& d : described)
+            if (d.rate != described.front().rate) {
+                render_plain_error(std::cerr, "--figure: the performances have different frame rates");
+                return status_usage;
+            }
     const std::vector<std::string> dofs = described.front().dofs;
-    return write_text(o.output, measures::format_markdown(measures::selectivity_table(described, dofs)));
+    if (int s = write_text(o.output, measures::format_markdown(measures::selectivity_table(described, dofs)));
+        s != status_ok)
+        return s;
+    return o.figure.empty() ? status_ok : draw_descriptions(o.figure, described);
 }
 
 void add_table_options(CLI::App* sub, TableCommandOptions& o) {
@@ -212,7 +257,13 @@ void add_measure_table_commands(CLI::App& measure, int& status) {
         "of the words and the median relative differences of aligned atoms' durations and displacements, in %\n"
         "(docs/reproducibility_selectivity.md).\n{}",
         exits));
-    sel->callback([s, &status] { status = run_selectivity(*s); });
+    sel->add_option("--figure", s->figure,
+                    "Also draw the descriptions as atom bars (the paper's Figs. 9-10): a .svg or .png file")
+        ->type_name("FIG");
+    sel->callback([s, &status] {
+        status = run_selectivity(*s);
+        plot::release_caches();
+    });
 }
 
 }  // namespace hal::cli

@@ -16,21 +16,26 @@ flexions=lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx,lfoot.rx,rfoot.rx
 echo "compactness and view-invariance (Figs. 4-5)" >&2
 "$hal" measure cvi "$cmu/16/16_15.amc" --joint rtibia --representation internal --states 4 \
     -o "$figures/cvi_16_15_rtibia_internal_4.svg" > "$out/cvi_16_15_rtibia_internal_4.txt"
+"$hal" measure cvi "$cmu/16/16_15.amc" --joint rtibia --representation internal --states 2 \
+    -o "$figures/cvi_16_15_rtibia_internal_2.svg" > "$out/cvi_16_15_rtibia_internal_2.txt"
 "$hal" measure views "$cmu/16/16_15.amc" -o "$figures/views_16_15.svg" > "$out/views_16_15.txt"
 
 echo "reproducibility (Fig. 8)" >&2
 "$hal" measure reproducibility --list tools/clips/walks.txt --dof "$flexions" \
     --figure "$figures/reproducibility_20_walks.svg" -o "$out/reproducibility_20_walks.md"
+# the OpenSim gait file's clinical DOFs against the walks' words (a .mot table, read by measures/opensim_mot.hpp)
+"$build/tests/hal_unit_tests" --gtest_filter=ReproducibilityCorpus.OpenSimClinicalDofs --gtest_brief=1 \
+    | grep -v -e '^Running main' -e '^\[' > "$out/reproducibility_opensim.txt"
 
 echo "selectivity (Figs. 9-11)" >&2
 "$hal" measure selectivity "$cmu/16/16_33.amc" "$cmu/16/16_15.amc" --dof lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx \
-    -o "$out/selectivity_16_walks.md"
+    --figure "$figures/selectivity_16_walks.svg" -o "$out/selectivity_16_walks.md"
 "$hal" measure selectivity "$cmu/16/16_01.amc" "$cmu/16/16_03.amc" --whole --dof lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx \
-    -o "$out/selectivity_16_jumps.md"
+    --figure "$figures/selectivity_16_jumps.svg" -o "$out/selectivity_16_jumps.md"
 bvh08="$mocap/cmu-bvh/daz-friendly/08"
 "$hal" measure selectivity "$bvh08/08_04.bvh" "$bvh08/08_01.bvh" "$bvh08/08_05.bvh" "$bvh08/08_07.bvh" --skip 1 \
     --cycle-dof lThigh.Xrotation --dof lThigh.Xrotation,rThigh.Xrotation,lShin.Xrotation,rShin.Xrotation \
-    -o "$out/selectivity_08_manners.md"
+    --figure "$figures/selectivity_08_manners.svg" -o "$out/selectivity_08_manners.md"
 
 echo "reconstructivity (Table 2's errors)" >&2
 "$build/tools/hal_compiler_table" > "$out/compiler_table.md"

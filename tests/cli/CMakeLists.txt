@@ -399,3 +399,8 @@ hal_cli_test(compress_bench_bad_plot_format ARGS compress-bench ${CMAKE_CURRENT_
   --plots curves --plot-format pdf STATUS 2 STDERR "--plot-format: pdf not in \\{svg,png\\}" ABSENT curves)
 hal_cli_test(measure_selectivity_skip_all ARGS measure selectivity ${captures}/swing.bvh --whole --skip 200 STATUS 1
   STDERR "^hal: error: '[^']*swing\\.bvh' has no motion to measure \\(at least 2 frames after --skip 200\\)\n$")
+hal_cli_test(measure_selectivity_figure ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
+  --dof Hips.Xrotation --figure atoms.png -o sel.md STATUS 0 EXISTS atoms.png sel.md)
+hal_cli_test(measure_selectivity_figure_rates ARGS measure selectivity ${captures}/swing.bvh ${captures}/sway.bvh --whole
+  --dof Hips.Xrotation --figure atoms.png STATUS 2 STDOUT "^$" STDERR "^hal: error: --figure: the performances have different frame rates\n$"
+  ABSENT atoms.png)
