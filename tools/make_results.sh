@@ -32,6 +32,9 @@ echo "selectivity (Figs. 9-11)" >&2
     --figure "$figures/selectivity_16_walks.svg" -o "$out/selectivity_16_walks.md"
 "$hal" measure selectivity "$cmu/16/16_01.amc" "$cmu/16/16_03.amc" --whole --dof lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx \
     --figure "$figures/selectivity_16_jumps.svg" -o "$out/selectivity_16_jumps.md"
+# subject 16's five actions (walks and run: one cycle; jumps: the whole clip), by word
+"$build/tests/hal_unit_tests" --gtest_filter=SelectivityCorpus.Subject16ActionsByWord --gtest_brief=1 \
+    | grep -v -e '^Running main' -e '^\[' > "$out/selectivity_16_actions.txt"
 bvh08="$mocap/cmu-bvh/daz-friendly/08"
 "$hal" measure selectivity "$bvh08/08_04.bvh" "$bvh08/08_01.bvh" "$bvh08/08_05.bvh" "$bvh08/08_07.bvh" --skip 1 \
     --cycle-dof lThigh.Xrotation --dof lThigh.Xrotation,rThigh.Xrotation,lShin.Xrotation,rShin.Xrotation \
@@ -42,4 +45,5 @@ echo "reconstructivity (Table 2's errors)" >&2
 
 echo "compression (Table 2, Figs. 14-15)" >&2
 "$hal" compress-bench --list tools/clips/stand_ins.txt -q --plots "$figures/compression" -o "$out/compression_stand_ins.md"
+"$hal" compress-bench --list tools/clips/walks.txt -q -o "$out/compression_walks.md"
 echo "done: $out/ and $figures/" >&2
