@@ -2,6 +2,7 @@
 add_executable(hal
   main.cpp
   io.cpp
+  figure_output.cpp
   load_motion.cpp
   skeleton_channels.cpp
   check_command.cpp

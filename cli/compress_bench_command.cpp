@@ -15,6 +15,7 @@
 
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
+#include "cli/figure_output.hpp"
 #include "cli/io.hpp"
 #include "cli/load_motion.hpp"
 #include "cli/progress.hpp"
@@ -220,7 +221,7 @@ void print_json(std::ostream& out, const std::vector<std::string>& paths, const 
 // One clip's rate–distortion figure: every method's curve, size (% of the
 // file, log) against mean angle error (degrees, log), like the paper's
 // Figs. 14-15, with the kinetology codec at hal roundtrip's defaults marked.
-bool draw_curves(const std::string& path, const ClipResult& r, std::string& error) {
+int draw_curves(const std::string& path, const ClipResult& r) {
     const compression::Capture& c = *r.capture;
     plot::LineChart chart;
     chart.title = fmt::format("{}: size against error", c.name);
@@ -246,7 +247,7 @@ bool draw_curves(const std::string& path, const ClipResult& r, std::string& erro
     }
     plot::Canvas canvas(720, 480);
     plot::draw_line_chart(canvas, chart, {0, 0, 720, 480});
-    return canvas.write(path, error);
+    return write_figure(canvas, path);
 }
 
 int run_compress_bench(CompressBenchOptions& o) {
@@ -301,16 +302,16 @@ int run_compress_bench(CompressBenchOptions& o) {
     if (!o.plots.empty()) {
         std::error_code ec;
         fs::create_directories(o.plots, ec);
-        for (const ClipResult& r : results) {
-            if (!r.capture) continue;
-            std::string error;
-            if (ec || !draw_curves((fs::path(o.plots) / (r.capture->name + "." + o.plot_format)).string(), r, error)) {
-                render_plain_error(std::cerr, ec ? fmt::format("cannot create '{}': {}", o.plots, ec.message()) : error);
-                plot::release_caches();
-                return status_usage;
-            }
+        if (ec) {
+            render_plain_error(std::cerr, fmt::format("cannot create '{}': {}", o.plots, ec.message()));
+            return status_usage;
         }
+        int drawn = status_ok;
+        for (const ClipResult& r : results)
+            if (r.capture && drawn == status_ok)
+                drawn = draw_curves((fs::path(o.plots) / (r.capture->name + "." + o.plot_format)).string(), r);
         plot::release_caches();
+        if (drawn != status_ok) return drawn;
     }
     std::ostringstream text;
     if (o.format == "json") print_json(text, paths, results);

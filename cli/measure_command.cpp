@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/figure_output.hpp"
 #include "cli/load_motion.hpp"
 #include "diagnostics/render.hpp"
 #include "figures/cvi_graph.hpp"
@@ -54,13 +55,6 @@ std::string check_ring(const RingArguments& r) {
     if (!(std::isfinite(r.radius) && r.radius >= 0)) return "--radius must be 0 (automatic) or more";
     if (!std::isfinite(r.height)) return "--height must be a number";
     return {};
-}
-
-// Checks the figure's extension before any work; empty: none asked, or good.
-bool check_figure_path(const std::string& output) {
-    if (output.empty() || plot::image_format_of(output)) return true;
-    render_plain_error(std::cerr, fmt::format("'{}': a figure is written as .svg or .png", output));
-    return false;
 }
 
 // A capture with motion, or nullopt after reporting (status set).
@@ -151,10 +145,7 @@ int run_cvi(const CviCommandOptions& o) {
     {
         plot::Canvas canvas(layout.width, layout.height);
         figures::draw_cvi_graph(canvas, graph, layout);
-        if (!canvas.write(o.output, error)) {
-            render_plain_error(std::cerr, error);
-            return status_usage;
-        }
+        if (int written = write_figure(canvas, o.output); written != status_ok) return written;
     }
     if (o.format == "json") {
         std::string per_view;
@@ -234,11 +225,7 @@ int run_views(const ViewsCommandOptions& o) {
         figures::draw_views_chart(canvas, rows,
                                   fmt::format("{}: external vs internal representation, {} cameras",
                                               clip_name(o.input), scene.ring.cameras.size()));
-        std::string error;
-        if (!canvas.write(o.output, error)) {
-            render_plain_error(std::cerr, error);
-            return status_usage;
-        }
+        if (int written = write_figure(canvas, o.output); written != status_ok) return written;
     }
     const char* names[] = {"external", "internal"};
     if (o.format == "json") {

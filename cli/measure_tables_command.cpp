@@ -11,6 +11,7 @@
 
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
+#include "cli/figure_output.hpp"
 #include "cli/io.hpp"
 #include "cli/load_motion.hpp"
 #include "diagnostics/render.hpp"
@@ -118,19 +119,11 @@ int draw_reproducibility(const std::string& path, const measures::Reproducibilit
     double width = std::max(480.0, 60.0 + 18.0 * static_cast<double>(chart.categories.size()));
     plot::Canvas canvas(width, 360);
     plot::draw_bar_chart(canvas, chart, {0, 0, width, 360});
-    std::string error;
-    if (!canvas.write(path, error)) {
-        render_plain_error(std::cerr, error);
-        return status_usage;
-    }
-    return status_ok;
+    return write_figure(canvas, path);
 }
 
 int run_reproducibility(const TableCommandOptions& o) {
-    if (!o.figure.empty() && !plot::image_format_of(o.figure)) {
-        render_plain_error(std::cerr, fmt::format("'{}': a figure is written as .svg or .png", o.figure));
-        return status_usage;
-    }
+    if (!check_figure_path(o.figure)) return status_usage;
     if (!check_cycle(o)) return status_usage;
     int status = status_ok;
     std::optional<Performances> p = load_all(o, status);
@@ -167,19 +160,11 @@ int draw_descriptions(const std::string& path, const std::vector<measures::Perfo
     plot::Canvas canvas(layout.width, layout.height);
     figures::draw_atom_bars(canvas, action,
                             described.front().cycle ? "One gait cycle of each performance" : "Each performance", layout);
-    std::string error;
-    if (!canvas.write(path, error)) {
-        render_plain_error(std::cerr, error);
-        return status_usage;
-    }
-    return status_ok;
+    return write_figure(canvas, path);
 }
 
 int run_selectivity(const TableCommandOptions& o) {
-    if (!o.figure.empty() && !plot::image_format_of(o.figure)) {
-        render_plain_error(std::cerr, fmt::format("'{}': a figure is written as .svg or .png", o.figure));
-        return status_usage;
-    }
+    if (!check_figure_path(o.figure)) return status_usage;
     if (!check_cycle(o)) return status_usage;
     int status = status_ok;
     std::optional<Performances> p = load_all(o, status);
