@@ -66,7 +66,7 @@ bool parse_duration(const std::string& text, analyzer::SegmentOptions& segments)
 // The options' values, checked; an empty string when they are all usable.
 std::string check_options(AnalyzeCommandOptions& o) {
     if (o.rate_given) {
-        if (!(o.rate > 0 && o.rate <= 1e6)) return "--rate must be above 0 and at most 1000000";
+        if (std::string problem = rate_problem(o.rate); !problem.empty()) return problem;
         o.load.rate = o.rate;
     }
     const analyzer::LowpassOptions& lowpass = o.analysis.lowpass;

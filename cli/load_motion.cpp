@@ -52,6 +52,10 @@ std::optional<std::string> find_asf(std::ostream& out, const std::string& amc, c
 
 }  // namespace
 
+std::string rate_problem(double rate) {
+    return rate > 0 && rate <= 1e6 ? std::string() : "--rate must be above 0 and at most 1000000";
+}
+
 std::optional<Format> format_of(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -69,9 +73,11 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         render_plain_error(reports, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
         return std::nullopt;
     }
-    if (options.rate && !(*options.rate > 0 && *options.rate <= 1e6)) {
-        render_plain_error(reports, "--rate must be above 0 and at most 1000000");
-        return std::nullopt;
+    if (options.rate) {
+        if (std::string problem = rate_problem(*options.rate); !problem.empty()) {
+            render_plain_error(reports, problem);
+            return std::nullopt;
+        }
     }
     Loaded loaded{*format, {}, {}};
     if (*format == Format::bvh) {

@@ -31,6 +31,11 @@ struct Loaded {
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
                                   std::ostream& reports = std::cerr);
 
+// What is wrong with a --rate value ("--rate must be above 0 and at most
+// 1000000"), or an empty string when it is usable. load_motion checks the
+// rate it is given; commands check it first when they have work to skip.
+std::string rate_problem(double rate);
+
 // The format a path's extension names (any case), if any.
 std::optional<Format> format_of(const std::string& path);
 

@@ -92,8 +92,8 @@ int run_roundtrip(RoundtripOptions& o) {
         return status_usage;
     }
     if (o.rate_given) {
-        if (!(o.rate > 0 && o.rate <= 1e6)) {
-            render_plain_error(std::cerr, "--rate must be above 0 and at most 1000000");
+        if (std::string problem = rate_problem(o.rate); !problem.empty()) {
+            render_plain_error(std::cerr, problem);
             return status_usage;
         }
         o.load.rate = o.rate;
