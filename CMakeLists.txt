@@ -32,6 +32,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(diagnostics)
 add_subdirectory(grammar)
+add_subdirectory(compose)
 add_subdirectory(runtime)
 add_subdirectory(corpus)
 add_subdirectory(analyzer)

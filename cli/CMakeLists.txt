@@ -5,6 +5,8 @@ add_executable(hal
   figure_output.cpp
   load_motion.cpp
   skeleton_channels.cpp
+  mirror_rules.cpp
+  expand_command.cpp
   check_command.cpp
   convert_command.cpp
   fmt_command.cpp
@@ -22,7 +24,7 @@ add_executable(hal
   batch.cpp
   progress.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(hal PRIVATE hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
+target_link_libraries(hal PRIVATE hal_compose hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
   CLI11::CLI11 Threads::Threads)
 # build/hal, where README's commands call it
 set_target_properties(hal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -34,8 +34,8 @@ int run_check(const CheckOptions& options) {
             io_failed = true;
             continue;
         }
-        FrontEnd front = run_front_end(std::move(*source), options.skeleton);
-        const SourceFile& file = *front.file;
+        FrontEnd front = run_front_end(std::move(*source), options.skeleton, true);
+        const SourceFile& file = front.file();
         std::vector<Diagnostic> sorted = front.diagnostics.sorted();
         errors += sorted.size();
         failed_files += !sorted.empty();
@@ -75,7 +75,8 @@ void add_check_command(CLI::App& app, int& status) {
     sub->add_flag("!--no-skeleton", options->skeleton,
                   "Do not check the tracks against the script's skeleton file");
     sub->footer("A script's 'skeleton' file (relative to the script) is read, and every track must name\n"
-                "one of its joints and channels.\n"
+                "one of its joints and channels. Imported scripts are checked too, and every action is expanded\n"
+                "(what 'hal expand' prints), so problems of composition are reported where they are written.\n"
                 "Exit status: 0 all valid, 1 diagnostics, 2 usage or I/O error.");
     sub->callback([options, &status] { status = run_check(*options); });
 }

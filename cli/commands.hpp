@@ -19,6 +19,7 @@ void add_fmt_command(CLI::App& app, int& status);
 void add_info_command(CLI::App& app, int& status);
 void add_convert_command(CLI::App& app, int& status);
 void add_compile_command(CLI::App& app, int& status);
+void add_expand_command(CLI::App& app, int& status);
 void add_roundtrip_command(CLI::App& app, int& status);
 void add_measure_command(CLI::App& app, int& status);
 // hal measure reproducibility and hal measure selectivity, under `measure`.

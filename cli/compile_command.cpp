@@ -23,30 +23,6 @@ struct CompileCommandOptions {
     double rate = 0;
 };
 
-// E070 on every qualitative track of `action`: a word alone has no durations.
-void check_compilable(const FrontEnd& front, const std::string& action, Diagnostics& diagnostics) {
-    for (const ast::Item& item : front.ast.items) {
-        const ast::Action* a = std::get_if<ast::Action>(&item);
-        if (!a || a->open.name != action) continue;
-        for (const ast::ActionItem& entry : a->items) {
-            const ast::Track* track = std::get_if<ast::Track>(&entry);
-            if (!track || !boost::get<ast::WordBody>(&track->head.body)) continue;
-            const ast::TrackName& name = track->head.name;
-            Diagnostic& d = diagnostics.error(
-                "E070", front.file->span_of(name.joint),
-                fmt::format("track '{}.{}' is qualitative: a word alone cannot be compiled", name.joint, name.channel));
-            d.notes.push_back({"give it atoms (KINETEME DURATION DISPLACEMENT) or a constant value (= VALUE)", std::nullopt});
-        }
-    }
-}
-
-int report(const FrontEnd& front, const Diagnostics& diagnostics) {
-    std::vector<Diagnostic> sorted = diagnostics.sorted();
-    for (const Diagnostic& d : sorted) render_text(std::cerr, *front.file, d);
-    std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
-    return status_diagnostics;
-}
-
 int run_compile(const CompileCommandOptions& o) {
     std::optional<Format> target = format_of(o.output);
     if (target != Format::bvh && target != Format::amc) {
@@ -56,34 +32,17 @@ int run_compile(const CompileCommandOptions& o) {
     std::optional<compiler::Method> method = compiler::method_from_name(o.method);
     std::optional<SourceFile> source = read_source(o.script);
     if (!source) return status_usage;
-    FrontEnd front = run_front_end(std::move(*source), true);
-    if (!front.script) return report(front, front.diagnostics);
-    const checked::Script& script = *front.script;
-
-    std::optional<std::filesystem::path> skeleton_path = declared_skeleton(front.ast, *front.file);
-    if (!skeleton_path) {
+    FrontEnd front = run_front_end(std::move(*source), true, false);
+    std::optional<std::filesystem::path> skeleton_path = declared_skeleton(front.ast(), front.file());
+    if (front.script() && !skeleton_path) {
         render_plain_error(std::cerr, fmt::format("'{}' declares no skeleton: the compiler needs one (a 'skeleton' line)",
                                                   o.script));
         return status_diagnostics;
     }
-    const checked::Action* action = &script.actions.front();
-    if (!o.action.empty()) {
-        action = nullptr;
-        std::string names;
-        for (const checked::Action& a : script.actions) {
-            if (a.name == o.action) action = &a;
-            names += (names.empty() ? "" : ", ") + a.name;
-        }
-        if (!action) {
-            render_plain_error(std::cerr, fmt::format("'{}' has no action '{}' (it has {})", o.script, o.action, names));
-            return status_usage;
-        }
-    }
-    Diagnostics problems;
-    check_compilable(front, action->name, problems);
-    if (problems.has_errors()) return report(front, problems);
-
     int status;
+    std::optional<checked::Script> script = compilable_script(front, o.script, o.action, status);
+    if (!script) return status;
+
     std::optional<Loaded> skeleton = load_motion(skeleton_path->string(), {}, status);
     if (!skeleton) return status;
     if (*target == Format::amc && skeleton->format == Format::bvh) {
@@ -94,7 +53,7 @@ int run_compile(const CompileCommandOptions& o) {
     options.method = *method;
     options.ends = *compiler::ends_from_name(o.ends);
     options.rate = o.rate;
-    runtime::Motion motion = compiler::compile_action(script, *action, skeleton->motion.skeleton, options);
+    runtime::Motion motion = compiler::compile_action(*script, script->actions.front(), skeleton->motion.skeleton, options);
     return write_motion(o.output, *target, motion, o.output);
 }
 
@@ -115,7 +74,9 @@ void add_compile_command(CLI::App& app, int& status) {
     sub->add_option("--rate", options->rate, "Frame rate of the output (default: the script's)")
         ->check(CLI::PositiveNumber)
         ->type_name("FPS");
-    sub->add_option("--action", options->action, "The action to compile (default: the first)")->type_name("NAME");
+    sub->add_option("--action", options->action, "The action to compile (default: the first); what it plays is expanded\n"
+                                                  "first (what 'hal expand' prints)")
+        ->type_name("NAME");
     sub->footer("The script must check, with its skeleton ('skeleton' line, relative to the script): a BVH, or an\n"
                 "ASF (then .amc output works too). DOFs the action does not name keep their rest value.\n"
                 "The output is written whole or not at all.\n"

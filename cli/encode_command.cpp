@@ -24,20 +24,22 @@ struct EncodeCommandOptions {
 int run_encode(const EncodeCommandOptions& o) {
     std::optional<SourceFile> source = read_source(o.script);
     if (!source) return status_usage;
-    FrontEnd front = run_front_end(std::move(*source), o.skeleton);
-    if (!front.script) {
-        std::vector<Diagnostic> sorted = front.diagnostics.sorted();
-        for (const Diagnostic& d : sorted) render_text(std::cerr, *front.file, d);
-        std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
-        return status_diagnostics;
-    }
+    FrontEnd front = run_front_end(std::move(*source), o.skeleton, false);
+    if (!front.script()) return report_diagnostics(front);
+    for (const checked::Action& action : front.script()->actions)
+        if (!action.is_flat()) {
+            render_plain_error(std::cerr, fmt::format("{}: action '{}' plays other actions: the codec stores flat scripts "
+                                                      "(write one with 'hal expand')",
+                                                      front.file().path(), action.name));
+            return status_diagnostics;
+        }
     codec::EncodeOptions options;
     if (o.value_step > 0) options.steps.rotation = o.value_step;
     if (o.translation_step > 0) options.steps.translation = o.translation_step;
     if (o.time_step > 0) options.steps.time = o.time_step;
-    codec::EncodeResult result = codec::encode(*front.script, options);
+    codec::EncodeResult result = codec::encode(*front.script(), options);
     if (!result.bytes) {
-        render_plain_error(std::cerr, fmt::format("{}: {}", front.file->path(), result.error));
+        render_plain_error(std::cerr, fmt::format("{}: {}", front.file().path(), result.error));
         return status_diagnostics;
     }
     std::string bytes(result.bytes->begin(), result.bytes->end());

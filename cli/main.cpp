@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
     CLI::App app{"hal: the Human Activity Language toolkit: write, check and format movement scripts; read, describe, convert and analyse motion capture",
                  "hal"};
-    app.set_version_flag("--version", "hal 0.1 (notation version 1)");
+    app.set_version_flag("--version", "hal 0.1 (notation versions 1 and 2)");
     app.require_subcommand(1);
     app.footer("Run 'hal SUBCOMMAND --help' for a subcommand's options.\n"
                "Exit status: 0 success, 1 diagnostics, 2 usage or I/O error.");
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     hal::cli::add_convert_command(app, status);
     hal::cli::add_analyze_command(app, status);
     hal::cli::add_compile_command(app, status);
+    hal::cli::add_expand_command(app, status);
     hal::cli::add_roundtrip_command(app, status);
     hal::cli::add_measure_command(app, status);
     hal::cli::add_compress_bench_command(app, status);

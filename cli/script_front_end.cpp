@@ -1,8 +1,14 @@
 #include "cli/script_front_end.hpp"
 
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/io.hpp"
+#include "cli/mirror_rules.hpp"
 #include "cli/skeleton_channels.hpp"
-#include "grammar/checker.hpp"
-#include "grammar/parser.hpp"
+#include "diagnostics/render.hpp"
 #include "grammar/skeleton_check.hpp"
 
 namespace hal::cli {
@@ -15,22 +21,108 @@ std::optional<std::filesystem::path> declared_skeleton(const ast::Script& script
     return path;
 }
 
-FrontEnd run_front_end(SourceFile source, bool with_skeleton) {
+namespace {
+
+// Checks one module's tracks against its declared skeleton; returns the
+// skeleton when it reads.
+std::optional<runtime::Skeleton> check_skeleton(const compose::Program& program, std::size_t m, Diagnostics& out) {
+    const compose::Module& module = *program.modules[m];
+    std::optional<std::filesystem::path> path = declared_skeleton(module.ast, *module.file);
+    if (!path) return std::nullopt;
+    Diagnostics found;
+    std::string why;
+    std::optional<runtime::Skeleton> skeleton = load_skeleton(path->string(), why);
+    if (skeleton) check_tracks_against(module.ast, *module.file, channels_of(*skeleton), found);
+    else skeleton_unusable(*skeleton_line(module.ast), *module.file, why, found);
+    for (Diagnostic d : found.items()) {
+        d.file = program.file_of(m);
+        out.add(std::move(d));
+    }
+    return skeleton;
+}
+
+}  // namespace
+
+FrontEnd run_front_end(SourceFile source, bool with_skeleton, bool check_all) {
     FrontEnd f;
-    f.file = std::make_unique<SourceFile>(std::move(source));
-    const SourceFile& file = *f.file;
-    f.ast = parse(file, f.diagnostics);
-    f.script = check(f.ast, file, f.diagnostics);
+    compose::ReadText read = [](const std::string& path, std::string& error) { return read_file(path, error); };
+    f.program = compose::load_program(std::move(source), read, f.diagnostics);
     if (with_skeleton)
-        if (std::optional<std::filesystem::path> path = declared_skeleton(f.ast, file)) {
-            std::string why;
-            if (std::optional<SkeletonChannels> skeleton = load_skeleton_channels(path->string(), why))
-                check_tracks_against(f.ast, file, *skeleton, f.diagnostics);
-            else
-                skeleton_unusable(*skeleton_line(f.ast), file, why, f.diagnostics);
+        for (std::size_t m = 0; m < f.program.modules.size(); ++m) {
+            std::optional<runtime::Skeleton> skeleton = check_skeleton(f.program, m, f.diagnostics);
+            if (m == 0) f.skeleton = std::move(skeleton);
         }
-    if (f.diagnostics.has_errors()) f.script.reset();
+    const checked::Script* script = f.program.main().script ? &*f.program.main().script : nullptr;
+    f.facts = skeleton_facts(f.skeleton ? &*f.skeleton : nullptr, script, f.program.main().file.get(), with_skeleton,
+                             f.diagnostics);
+    if (check_all && !f.diagnostics.has_errors()) compose::check_composition(f.program, f.facts, f.diagnostics);
     return f;
+}
+
+std::optional<checked::Script> flat_script(FrontEnd& front, std::string_view action) {
+    if (front.diagnostics.has_errors() || !front.program.main().script) return std::nullopt;
+    return compose::expand(front.program, action, front.facts, front.diagnostics);
+}
+
+namespace {
+
+// E070 on every qualitative track of the flat action `name` of the script:
+// a word alone has no durations. (Composition reports the played ones.)
+void check_compilable(FrontEnd& front, const std::string& name) {
+    for (const ast::Item& item : front.ast().items) {
+        const ast::Action* a = std::get_if<ast::Action>(&item);
+        if (!a || a->open.name != name) continue;
+        for (const ast::ActionItem& entry : a->items) {
+            const ast::Track* track = std::get_if<ast::Track>(&entry);
+            if (!track || !boost::get<ast::WordBody>(&track->head.body)) continue;
+            const ast::TrackName& track_name = track->head.name;
+            Diagnostic& d = front.diagnostics.error(
+                "E070", front.file().span_of(track_name.joint),
+                fmt::format("track '{}.{}' is qualitative: a word alone cannot be compiled", track_name.joint,
+                            track_name.channel));
+            d.notes.push_back({"give it atoms (KINETEME DURATION DISPLACEMENT) or a constant value (= VALUE)", std::nullopt});
+        }
+    }
+}
+
+}  // namespace
+
+std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path, const std::string& action,
+                                                 int& status) {
+    status = status_diagnostics;
+    const checked::Script* script = front.script();
+    if (!script) {
+        report_diagnostics(front);
+        return std::nullopt;
+    }
+    const checked::Action* chosen = &script->actions.front();
+    if (!action.empty()) {
+        chosen = nullptr;
+        std::string names;
+        for (const checked::Action& a : script->actions) {
+            if (a.name == action) chosen = &a;
+            names += (names.empty() ? "" : ", ") + a.name;
+        }
+        if (!chosen) {
+            render_plain_error(std::cerr, fmt::format("'{}' has no action '{}' (it has {})", script_path, action, names));
+            status = status_usage;
+            return std::nullopt;
+        }
+    }
+    if (chosen->is_flat()) check_compilable(front, chosen->name);
+    std::optional<checked::Script> flat = flat_script(front, chosen->name);
+    if (!flat) {
+        report_diagnostics(front);
+        return std::nullopt;
+    }
+    return flat;
+}
+
+int report_diagnostics(const FrontEnd& front) {
+    std::vector<Diagnostic> sorted = front.diagnostics.sorted();
+    for (const Diagnostic& d : sorted) render_text(std::cerr, front.file(), d);
+    std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
+    return status_diagnostics;
 }
 
 }  // namespace hal::cli

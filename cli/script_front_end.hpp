@@ -1,29 +1,58 @@
-// A script file through the whole front end: parse, check, and check its
-// tracks against the skeleton it declares. Shared by `hal check` and
-// `hal compile`.
+// A script file through the whole front end: parse and check it and the
+// scripts it imports, check their tracks against the skeletons they declare,
+// and compose (compose/expand.hpp) — every action for `hal check`, or the
+// one to compile for `hal compile` and `hal expand`.
 #pragma once
 
 #include <filesystem>
-#include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 
+#include "compose/expand.hpp"
+#include "compose/program.hpp"
 #include "diagnostics/diagnostic.hpp"
 #include "diagnostics/source_file.hpp"
 #include "grammar/ast.hpp"
 #include "grammar/checked.hpp"
+#include "runtime/skeleton.hpp"
 
 namespace hal::cli {
 
 struct FrontEnd {
-    std::unique_ptr<SourceFile> file;       // the AST's tokens point into it
-    ast::Script ast;
-    std::optional<checked::Script> script;  // when the checker accepted it
-    Diagnostics diagnostics;                // of every step
+    compose::Program program;                // [0] the script; its imports after it
+    Diagnostics diagnostics;                 // of every step and file
+    std::optional<runtime::Skeleton> skeleton;  // the script's, when it declares one that reads
+    compose::SkeletonFacts facts;            // from `skeleton`
+
+    const SourceFile& file() const { return *program.main().file; }
+    const ast::Script& ast() const { return program.main().ast; }
+    // The checked script (not composed) when nothing so far has an error.
+    const checked::Script* script() const {
+        return diagnostics.has_errors() || !program.main().script ? nullptr : &*program.main().script;
+    }
 };
 
-// Runs the front end on `file`; with `with_skeleton`, reads the declared
-// skeleton (relative to the script's folder) and checks the tracks against it.
-FrontEnd run_front_end(SourceFile file, bool with_skeleton);
+// Runs the front end on `file`. With `with_skeleton`, reads each declared
+// skeleton (relative to its script's folder) and checks the tracks against
+// it; the script's own also gives composition its rest values and mirror
+// images. With `check_all`, expands every action of the script (hal check).
+FrontEnd run_front_end(SourceFile file, bool with_skeleton, bool check_all);
+
+// The flat script the compiler takes for `action` (empty: the first), or
+// nullopt when something has an error (in front.diagnostics).
+std::optional<checked::Script> flat_script(FrontEnd& front, std::string_view action);
+
+// The flat script of `action` (empty: the first) as `hal compile` takes it:
+// the script checked, the action found (else "has no action" and status 2),
+// a flat action free of qualitative tracks (E070), composition expanded.
+// On failure reports and sets `status`.
+std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path,
+                                                 const std::string& action, int& status);
+
+// Prints the diagnostics (sorted, on standard error) and "hal: N errors";
+// returns status_diagnostics.
+int report_diagnostics(const FrontEnd& front);
 
 // The skeleton a script declares, as a path to open (relative to the
 // script's folder), when it declares one.

@@ -11,7 +11,7 @@
 
 namespace hal::cli {
 
-std::optional<SkeletonChannels> load_skeleton_channels(const std::string& path, std::string& why) {
+std::optional<runtime::Skeleton> load_skeleton(const std::string& path, std::string& why) {
     std::optional<Format> format = format_of(path);
     if (format != Format::bvh && format != Format::asf) {
         why = "a skeleton is a .bvh or .asf file";
@@ -37,13 +37,22 @@ std::optional<SkeletonChannels> load_skeleton_channels(const std::string& path, 
                           diagnostics.size() == 1 ? "" : "s", path);
         return std::nullopt;
     }
+    return skeleton;
+}
+
+SkeletonChannels channels_of(const runtime::Skeleton& skeleton) {
     SkeletonChannels channels;
-    for (const runtime::Joint& joint : skeleton->joints) {
+    for (const runtime::Joint& joint : skeleton.joints) {
         auto& names = channels[joint.name];
-        for (runtime::ChannelType c : joint.channels)
-            names.emplace_back(skeleton->channel_name(c));
+        for (runtime::ChannelType c : joint.channels) names.emplace_back(skeleton.channel_name(c));
     }
     return channels;
+}
+
+std::optional<SkeletonChannels> load_skeleton_channels(const std::string& path, std::string& why) {
+    std::optional<runtime::Skeleton> skeleton = load_skeleton(path, why);
+    if (!skeleton) return std::nullopt;
+    return channels_of(*skeleton);
 }
 
 }  // namespace hal::cli

@@ -61,7 +61,7 @@ TrackCurve track_curve(const checked::Track& track, double script_rate, const Co
 double action_seconds(const checked::Action& action, double script_rate) {
     for (const checked::Track& t : action.tracks)
         if (t.form == checked::TrackForm::quantitative) return t.total_frames() / script_rate;
-    return 0;
+    return action.frames ? *action.frames / script_rate : 0;  // a pose held that long, or a single frame
 }
 
 void sample(const TrackCurve& curve, double rate, std::size_t frames, double* out, std::size_t stride) {

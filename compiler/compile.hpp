@@ -59,12 +59,17 @@ TrackCurve track_curve(const checked::Track& track, double script_rate, const Co
                        std::vector<SynthesisNote>* notes = nullptr);
 
 // The action's duration in seconds: its quantitative tracks' common length
-// (0 when it has none).
+// (holds included); with none, its stated duration (Action::frames: a pose
+// held that long, its constant tracks' values on every frame), or 0 when it
+// states none. When both exist the checker has made them agree, and the
+// tracks' total is what counts.
 double action_seconds(const checked::Action& action, double script_rate);
 
 // Compiles `action` of `script` onto `skeleton`. Contract: every track is on
 // the skeleton (column_of succeeds) and none is qualitative. The clip has
-// floor(duration × rate) + 1 frames, frame f at f / rate seconds.
+// floor(duration × rate) + 1 frames (duration: action_seconds), frame f at
+// f / rate seconds: a pose-only action stated to last 240 frames at 120 fps
+// gives 241 frames at the script's rate.
 runtime::Motion compile_action(const checked::Script& script, const checked::Action& action,
                                const runtime::Skeleton& skeleton, const CompileOptions& options,
                                std::vector<TrackNote>* notes = nullptr);

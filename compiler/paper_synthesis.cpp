@@ -11,10 +11,12 @@ namespace {
 
 using Poly = std::array<double, 5>;  // Σ a_i u^i, u ∈ [0, 1]
 
-// What a border imposes on the atom: x' = 0 or x'' = 0.
-enum class Border { extremum, inflection };
+// What a border imposes on the atom: x' = 0, x'' = 0, or both (rest: the
+// border of a hold, H).
+enum class Border { extremum, inflection, rest };
 
 Border border_between(Kineteme from, Kineteme to) {
+    if (is_hold(from) || is_hold(to)) return Border::rest;
     return velocity_sign(from) != velocity_sign(to) ? Border::extremum : Border::inflection;
 }
 
@@ -25,9 +27,11 @@ Border end_border(Kineteme k) { return k == Kineteme::G || k == Kineteme::Y ? Bo
 
 // The convex problem: p(0) = 0, p(1) = 1, p''(1) = 0, p' > 0 and p'' > 0 on
 // (0, 1), and p'(0) = 0 (after an extremum) or p''(0) = 0 (after an
-// inflection); the free parameter kept `margin` inside its feasible interval
-// and otherwise minimizing ∫ p'''² (paper_synthesis.hpp derives all three).
+// inflection) or both (from rest); the free parameter kept `margin` inside
+// its feasible interval and otherwise minimizing ∫ p'''² (paper_synthesis.hpp
+// derives them all). From rest nothing is free: p = 2u³ - u⁴.
 Poly convex_shape(Border start, double margin) {
+    if (start == Border::rest) return {0, 0, 0, 2, -1};
     auto pick = [margin](double lo, double hi, double best) {
         double w = hi - lo;
         return std::clamp(best, lo + margin * w, hi - margin * w);
@@ -54,12 +58,11 @@ Poly reflected(const Poly& q) {
     return p;  // p[0] = 1 - q(1) = 0
 }
 
-// The normalized shape of an atom of kind k between the given borders.
+// The normalized shape of an atom of kind k (not a hold) between the given borders.
 Poly shape(Kineteme k, Border start, Border end, double margin) {
-    bool convex = velocity_sign(k) * acceleration_sign(k) > 0;  // B, R
     // A convex atom (B, R) always ends at an inflection (B->G, R->Y), a
     // concave one (G, Y) always starts at one (B->G, R->Y).
-    return convex ? convex_shape(start, margin) : reflected(convex_shape(end, margin));
+    return speeds_up(k) ? convex_shape(start, margin) : reflected(convex_shape(end, margin));
 }
 
 [[noreturn]] void reject(std::size_t atom, const std::string& why) {
@@ -93,10 +96,13 @@ TrackCurve paper_curve(const checked::Track& track, double rate, const PaperOpti
         const checked::Atom& atom = atoms[k];
         double d = atom.displacement;
         if (!(std::isfinite(atom.frames) && atom.frames > 0)) reject(k, "frames must be finite and positive");
-        if (!(std::isfinite(d) && d != 0 && (d > 0) == (velocity_sign(atom.kineteme) > 0)))
+        bool hold = is_hold(atom.kineteme);
+        if (hold && d != 0) reject(k, "a hold's displacement must be exactly 0");
+        if (!hold && !(std::isfinite(d) && d != 0 && (d > 0) == (velocity_sign(atom.kineteme) > 0)))
             reject(k, "displacement must be finite, non-zero and of the kineteme's velocity sign");
         if (k > 0 && classify(atoms[k - 1].kineteme, atom.kineteme) != Transition::allowed)
-            reject(k, "transition not allowed");
+            reject(k, std::string("transition ") + to_char(atoms[k - 1].kineteme) + "->" + to_char(atom.kineteme) +
+                          " not allowed");
 
         Piece piece;
         piece.start = frames_before / rate;
@@ -106,6 +112,11 @@ TrackCurve paper_curve(const checked::Track& track, double rate, const PaperOpti
         if (!(std::isnormal(piece.duration) && std::isfinite(frames_before / rate) && std::isfinite(end_value)))
             reject(k, "duration or value out of the double range");
 
+        if (hold) {  // the value, held; the neighbours end and start at rest
+            piece.c = {value, 0, 0, 0, 0};
+            curve.pieces.push_back(piece);
+            continue;
+        }
         Border start = k == 0 ? start_border(atom.kineteme) : border_between(atoms[k - 1].kineteme, atom.kineteme);
         Border end = k + 1 == atoms.size() ? end_border(atom.kineteme)
                                            : border_between(atom.kineteme, atoms[k + 1].kineteme);

@@ -6,10 +6,13 @@
 //   x(0) = start value, x(T) = start value + displacement,
 //   at each border: x' = 0 where the velocity sign changes (an extremum, G|R
 //   and Y|B), x'' = 0 where the acceleration sign changes (an inflection,
-//   B|G, G|B, R|Y, Y|R),
+//   B|G, G|B, R|Y, Y|R), both x' = 0 and x'' = 0 at the border of a hold
+//   (rest: G|H, Y|H, H|B, H|R),
 // and keep the kineteme's velocity and acceleration signs on the open
 // interval (0, T), with the non-zero border derivatives of that sign too.
-// Table 1 (its OCR is damaged; this is what the mathematics gives):
+// A hold (H, displacement exactly 0) is its value, constant: c = {s, 0, 0, 0, 0}.
+// Table 1 (its OCR is damaged; this is what the mathematics gives), with the
+// four rows next to a hold (notation 2) below the line:
 //
 //   prev cur next | start x'  x''  | end x'  x''  | interior x'  x''
 //    Y    B   G   |       0    +   |       +    0 |           +    +
@@ -20,6 +23,11 @@
 //    Y    R   Y   |       -    0   |       -    0 |           -    -
 //    R    Y   B   |       -    0   |       0    + |           -    +
 //    R    Y   R   |       -    0   |       -    0 |           -    +
+//   ------------------------------------------------------------------
+//    H    B   G   |       0    0   |       +    0 |           +    +
+//    B    G   H   |       +    0   |       0    0 |           +    -
+//    H    R   Y   |       0    0   |       -    0 |           -    -
+//    R    Y   H   |       -    0   |       0    0 |           -    +
 //
 // A track end has no neighbour there; the missing border gets a condition
 // from the atom's own kind. A B is always followed by a G and an R by a Y, a
@@ -28,7 +36,10 @@
 // first B or R, after a last G or Y) it is the extremum: the track starts
 // from rest or comes to rest (for a cyclic word such as B G R Y that is the
 // wrap-around border). So every atom, first, last or alone, is one of the
-// eight rows above: four equalities, one free parameter.
+// eight rows above the line: four equalities, one free parameter; or, next
+// to a hold (a hold comes after a G or Y and before a B or R, never the
+// other way round, grammar/kineteme.hpp), one of the four below it: five
+// equalities, nothing free. A hold at a track end needs nothing there.
 //
 // Normalized form. With u = τ/T and x = s + D p(u), the conditions on p are
 // p(0) = 0, p(1) = 1, p' > 0, and p'' of sign σ = (velocity sign ×
@@ -36,7 +47,7 @@
 // zeros are the same. Jerk is ∫ x'''² dτ = D²/T⁵ ∫ p'''² du. So the problem,
 // its feasible set and its optimum do not depend on T or D at all. The
 // concave rows are the convex ones reflected (p(u) = 1 - q(1 - u)), which
-// leaves two problems, both with p(0) = 0, p(1) = 1, p''(1) = 0, convex:
+// leaves three problems, all with p(0) = 0, p(1) = 1, p''(1) = 0, convex:
 //
 //   extremum-inflection (Y B G, B G R, G R Y, R Y B): p'(0) = 0 and
 //     p'' = (1 - u)(α + (12 - 4α) u). Feasible exactly for α ∈ (0, 4]
@@ -46,14 +57,19 @@
 //     p'' = c u(1 - u), p' = 1 - c/12 + c(u²/2 - u³/3). Feasible exactly for
 //     c ∈ (0, 12) (c > 0: convex; c < 12: p'(0) > 0). ∫ p'''² = c²/3, whose
 //     infimum is the straight line c = 0, the open edge: not a B at all.
+//   rest-inflection (H B G, H R Y, and reflected B G H, R Y H): p'(0) = 0 and
+//     p''(0) = 0 too, so p = 2u³ - u⁴, unique: p' = 2u²(3 - 2u) > 0 and
+//     p'' = 12u(1 - u) > 0 inside; ∫ p'''² = 48. Reflected: p = 2u - 2u³ + u⁴.
 //
-// Infeasibility cannot happen: both intervals are non-empty, and being
-// scale-free they hold for every positive T and every displacement of the
-// right sign (a B between two Gs with a displacement tiny against its
-// duration is the same problem as any other G B G). No sign condition is ever
-// relaxed. The only relaxation is numerical (below).
+// Infeasibility cannot happen: both intervals are non-empty, the
+// rest-inflection shape meets its signs, and being scale-free they hold for
+// every positive T and every displacement of the right sign (a B between
+// two Gs with a displacement tiny against its duration is the same problem
+// as any other G B G). No sign condition is ever relaxed. The only
+// relaxation is numerical (below).
 //
-// Margin. Jerk minimization pushes the inflection-inflection atoms to the
+// Margin (it has nothing to choose in the rest-inflection rows). Jerk
+// minimization pushes the inflection-inflection atoms to the
 // straight line, an open edge. So the parameter is kept at least `margin` ×
 // (its interval's width) inside each edge, and minimizes jerk there. The
 // default, 7/19 ≈ 0.368, is the largest margin that leaves the
@@ -74,21 +90,24 @@
 // 0.45 294, 7/19 4). Compile with margin 0.5 where that round trip matters.
 //
 // Continuity. Values are continuous at every border (both pieces hit the
-// running sum). At extremum borders (G|R, Y|B) the velocity is 0 on both
-// sides: C¹; the acceleration keeps its sign but generally jumps. At
+// running sum). At a hold's borders (G|H, Y|H, H|B, H|R) the velocity and
+// the acceleration are 0 on both sides: C², always. At extremum borders
+// (G|R, Y|B) the velocity is 0 on both sides: C¹; the acceleration keeps
+// its sign but generally jumps. At
 // inflection borders the acceleration is 0 on both sides, but the velocity
 // generally jumps (the paper's known weakness): the left atom ends at
 // k₁·D₁/T₁, the right starts at k₂·D₂/T₂, with k = 1 ± margin
-// (inflection-inflection) or 2 - α/6 = 30/19 at the default margin
-// (extremum-inflection). Equal mean velocities and equal k make it
-// continuous (G B G B ... of equal speed is C¹).
+// (inflection-inflection), 2 - α/6 = 30/19 at the default margin
+// (extremum-inflection) or 2 (rest-inflection). Equal mean velocities and
+// equal k make it continuous (G B G B ... of equal speed is C¹, and so is
+// H B G H with D_B/T_B = D_G/T_G).
 //
 // Numbers. c_i = D a_i / T^i; for extreme durations (e.g. 1e-80 s with a
 // displacement of 1e9) these leave the double range. Then the piece is the
 // straight line from start to end value (border and acceleration conditions
 // relaxed), or, when even D/T is out of range, the constant start value (the
 // value jumps to the end value at the border); each pushes a SynthesisNote.
-// Nothing returned is NaN or infinite.
+// A hold's piece is never out of range. Nothing returned is NaN or infinite.
 #pragma once
 
 #include <vector>
@@ -110,9 +129,11 @@ struct PaperOptions {
 // A constant track gives a curve with no pieces and `constant = initial`.
 // Contract: rate finite and > 0; the track quantitative with at least one
 // atom (or constant), as the checker produces it: frames finite and > 0,
-// displacements finite, non-zero and of the kineteme's velocity sign, every
-// transition allowed, the initial value finite; every duration in seconds
-// and every value a finite, normal double. Otherwise, and for a margin
+// displacements finite, non-zero and of the kineteme's velocity sign (a
+// hold's exactly 0), every transition allowed (classify, grammar/kineteme.hpp;
+// a track may be a lone H, start or end with one), the initial value
+// finite; every duration in seconds and every value a finite, normal
+// double. Otherwise, and for a margin
 // outside (0, 0.5], throws std::invalid_argument naming the atom. Notes (when
 // given) receive what was relaxed, atom by atom: nothing, except for
 // durations and displacements whose coefficients leave the double range.

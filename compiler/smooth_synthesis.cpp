@@ -33,6 +33,9 @@ using SmallRow = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 3>
 constexpr double acceleration_weight = 1e-8;  // the tie-break, relative to the jerk (header)
 constexpr double weight_floor = 1e-150;       // relative jerk weights below this are raised to it
 constexpr double equality_check = 1e-9;       // the final check of an atom's own equalities
+// A coupling between two atoms with nothing free (both next to holds) holds
+// when its two sides, scaled to at most 1, differ by at most this.
+constexpr double fixed_match = 1e-12;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // ---- polynomials on [0, 1] ---------------------------------------------------
@@ -59,10 +62,14 @@ Row5 derivative_row(int k, double u) {
     return r;
 }
 
-// The coefficients (ascending) of Q = σ q^(order) / (u^[zero_start] (1-u)^[zero_end])
-// as rows acting on a. Dividing by u drops the constant term; by (1 - u),
-// prefix sums (P = (1 - u) Q gives p_0 = q_0, p_i = q_i - q_{i-1}).
-QuotientMap quotient_map(int order, double sigma, bool zero_start, bool zero_end) {
+// The coefficients (ascending) of Q = σ q^(order) / (u^zeros_start (1-u)^zeros_end)
+// as rows acting on a: the zeros the border equalities force at u = 0 and
+// u = 1, with their multiplicity (2 for q' at a rest end, where q' and q''
+// both vanish: a double root). Dividing by u drops the constant term; by
+// (1 - u), prefix sums (P = (1 - u) Q gives p_0 = q_0, p_i = q_i - q_{i-1});
+// each division is exact when the equalities hold, and repeated once per
+// zero. Contract: zeros_start + zeros_end < 5 - order (Q keeps a term).
+QuotientMap quotient_map(int order, double sigma, int zeros_start, int zeros_end) {
     int terms = 5 - order;
     QuotientMap p = QuotientMap::Zero(terms, 5);
     for (int j = 0; j < terms; ++j) {
@@ -70,8 +77,8 @@ QuotientMap quotient_map(int order, double sigma, bool zero_start, bool zero_end
         for (int i = 1; i <= order; ++i) factor *= j + i;
         p(j, j + order) = sigma * factor;
     }
-    if (zero_start) p = p.bottomRows(p.rows() - 1).eval();
-    if (zero_end) {
+    for (int z = 0; z < zeros_start; ++z) p = p.bottomRows(p.rows() - 1).eval();
+    for (int z = 0; z < zeros_end; ++z) {
         QuotientMap q(p.rows() - 1, 5);
         Row5 running = Row5::Zero();
         for (Index i = 0; i < q.rows(); ++i) q.row(i) = running += p.row(i);
@@ -79,6 +86,12 @@ QuotientMap quotient_map(int order, double sigma, bool zero_start, bool zero_end
     }
     return p;
 }
+
+// The border equalities an end imposes (the orders k with q^(k) = 0 there),
+// and how often it divides q' and q'' (the multiplicity of their zero there).
+int equalities_at(AtomEnd end) { return end == AtomEnd::free ? 0 : end == AtomEnd::rest ? 2 : 1; }
+int velocity_zeros(AtomEnd end) { return end == AtomEnd::extremum ? 1 : end == AtomEnd::rest ? 2 : 0; }
+int acceleration_zeros(AtomEnd end) { return end == AtomEnd::inflection || end == AtomEnd::rest ? 1 : 0; }
 
 double binomial(int n, int k) {
     double b = 1;
@@ -134,6 +147,8 @@ Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::
 // Everything about an atom that does not depend on its duration or
 // displacement: the same for every atom that speeds up or slows down between
 // the same kinds of ends. x = start + D q(u), u = τ/T, a = particular + basis z.
+// Next to a hold (a rest end) and at an inflection at the other end the five
+// equalities leave nothing free: r = 0, the basis has no column.
 struct Shape {
     AtomEnd start = AtomEnd::free, end = AtomEnd::free;
     Vec5 particular = Vec5::Zero();      // q(0) = 0, q(1) = 1, the border zeros
@@ -143,22 +158,24 @@ struct Shape {
     std::array<QuotientMap, 2> quotients;  // Q of q' and of q'' (rows on a)
     MatrixXd sign_rows;                  // Bernstein coefficients of both Q, in z: sign_rows z ≥ sigma
     VectorXd sigma;                      // margin - their value at z = 0
-    Interval own{-infinity, infinity};   // r = 1: the z the sign rows allow
+    Interval own{-infinity, infinity};   // r = 1: the z the sign rows allow; r = 0: {0, 0}, or empty
     std::vector<Eigen::Vector2d> vertices;  // r = 2: the polygon they allow
 };
 
 Shape make_shape(bool speeds_up, AtomEnd start, AtomEnd end, int control_points, double margin) {
     Shape s;
     s.start = start, s.end = end;
-    using Transposed = Eigen::Matrix<double, 5, Eigen::Dynamic, 0, 5, 4>;
-    Index k = 2 + (start != AtomEnd::free) + (end != AtomEnd::free);
+    using Transposed = Eigen::Matrix<double, 5, Eigen::Dynamic, 0, 5, 5>;
+    Index k = 2 + equalities_at(start) + equalities_at(end);
     Transposed et(5, k);
     et.col(0) = derivative_row(0, 0).transpose();
     et.col(1) = derivative_row(0, 1).transpose();
     Index c = 2;
-    if (start != AtomEnd::free) et.col(c++) = derivative_row(start == AtomEnd::extremum ? 1 : 2, 0).transpose();
-    if (end != AtomEnd::free) et.col(c++) = derivative_row(end == AtomEnd::extremum ? 1 : 2, 1).transpose();
-    Coefficients rhs = Coefficients::Zero(k);
+    for (auto [end_kind, u] : {std::pair{start, 0.0}, std::pair{end, 1.0}}) {
+        if (end_kind == AtomEnd::extremum || end_kind == AtomEnd::rest) et.col(c++) = derivative_row(1, u).transpose();
+        if (end_kind == AtomEnd::inflection || end_kind == AtomEnd::rest) et.col(c++) = derivative_row(2, u).transpose();
+    }
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1> rhs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>::Zero(k);
     rhs[1] = 1;
     Eigen::HouseholderQR<Transposed> qr(et);
     Mat5 q = qr.householderQ();
@@ -170,8 +187,8 @@ Shape make_shape(bool speeds_up, AtomEnd start, AtomEnd end, int control_points,
     s.hessian = 2 * s.basis.transpose() * gram * s.basis;
     s.gradient = 2 * s.basis.transpose() * gram * s.particular;
 
-    s.quotients = {quotient_map(1, 1, start == AtomEnd::extremum, end == AtomEnd::extremum),
-                   quotient_map(2, speeds_up ? 1 : -1, start == AtomEnd::inflection, end == AtomEnd::inflection)};
+    s.quotients = {quotient_map(1, 1, velocity_zeros(start), velocity_zeros(end)),
+                   quotient_map(2, speeds_up ? 1 : -1, acceleration_zeros(start), acceleration_zeros(end))};
     MatrixXd bv = bernstein(control_points - 1, s.quotients[0].rows()) * s.quotients[0];
     MatrixXd ba = bernstein(control_points - 1, s.quotients[1].rows()) * s.quotients[1];
     MatrixXd on_a(bv.rows() + ba.rows(), 5);
@@ -180,7 +197,9 @@ Shape make_shape(bool speeds_up, AtomEnd start, AtomEnd end, int control_points,
     s.sigma = margin - (on_a * s.particular).array();
 
     const MatrixXd& S = s.sign_rows;
-    if (S.cols() == 1) {
+    if (S.cols() == 0) {  // nothing free: the one quartic meets its signs, or nothing does
+        s.own = (s.sigma.array() <= 0).all() ? Interval{0, 0} : Interval{infinity, -infinity};
+    } else if (S.cols() == 1) {
         for (Index i = 0; i < S.rows(); ++i) {
             if (S(i, 0) > 0) s.own.lo = std::max(s.own.lo, s.sigma[i] / S(i, 0));
             if (S(i, 0) < 0) s.own.hi = std::min(s.own.hi, s.sigma[i] / S(i, 0));
@@ -202,24 +221,26 @@ Shape make_shape(bool speeds_up, AtomEnd start, AtomEnd end, int control_points,
     return s;
 }
 
-// The shapes of the current options, built once per thread and options.
+// The shapes of the current options, built once per thread and options:
+// 2 × 4 × 4 slots by (speeds up, start, end), 16 of them possible ends.
 const Shape& shape_of(bool speeds_up, AtomEnd start, AtomEnd end, int control_points, double margin) {
     thread_local struct {
         int control_points = 0;
         double margin = 0;
-        std::array<std::unique_ptr<Shape>, 18> shapes;
+        std::array<std::unique_ptr<Shape>, 32> shapes;
     } cache;
     if (cache.control_points != control_points || cache.margin != margin) {
         cache.control_points = control_points, cache.margin = margin;
         for (auto& shape : cache.shapes) shape.reset();
     }
-    auto& slot = cache.shapes[static_cast<std::size_t>((speeds_up ? 9 : 0) + 3 * static_cast<int>(start) + static_cast<int>(end))];
+    auto& slot = cache.shapes[static_cast<std::size_t>((speeds_up ? 16 : 0) + 4 * static_cast<int>(start) + static_cast<int>(end))];
     if (!slot) slot = std::make_unique<Shape>(make_shape(speeds_up, start, end, control_points, margin));
     return *slot;
 }
 
-// The range of f·z over the z a shape allows (r = 1 or 2).
+// The range of f·z over the z a shape allows (r = 0, 1 or 2).
 Interval range_of(const Shape& s, const SmallRow& f) {
+    if (s.basis.cols() == 0) return s.own;  // {0, 0}: f has no column
     if (s.basis.cols() == 1) {
         if (s.own.empty()) return s.own;
         return {std::min(f[0] * s.own.lo, f[0] * s.own.hi), std::max(f[0] * s.own.lo, f[0] * s.own.hi)};
@@ -237,14 +258,14 @@ Interval range_of(const Shape& s, const SmallRow& f) {
 struct Atom {
     Kineteme kineteme{};
     double T = 0, D = 0, start_value = 0;
+    bool hold = false;          // H: the start value, constant; no shape, in no block
     bool representable = true;  // D/T^i in the double range for i ≤ 4
     double log_weight = 0;      // log(D²/T⁵): the jerk of x is D²/T⁵ ∫q'''²
-    const Shape* shape = nullptr;
+    const Shape* shape = nullptr;  // null for a hold
 };
 
-bool speeds_up(Kineteme k) { return velocity_sign(k) * acceleration_sign(k) > 0; }  // B, R
-
 AtomEnd border_between(Kineteme from, Kineteme to) {
+    if (is_hold(from) || is_hold(to)) return AtomEnd::rest;
     return velocity_sign(from) != velocity_sign(to) ? AtomEnd::extremum : AtomEnd::inflection;
 }
 
@@ -254,10 +275,10 @@ bool passes(const Shape& s, const Vec5& a, double margin) {
     if (!a.allFinite()) return false;
     if (std::abs(derivative_row(0, 0) * a) > equality_check || std::abs(derivative_row(0, 1) * a - 1) > equality_check)
         return false;
-    if (s.start != AtomEnd::free && std::abs(derivative_row(s.start == AtomEnd::extremum ? 1 : 2, 0) * a) > equality_check)
-        return false;
-    if (s.end != AtomEnd::free && std::abs(derivative_row(s.end == AtomEnd::extremum ? 1 : 2, 1) * a) > equality_check)
-        return false;
+    for (auto [end, u] : {std::pair{s.start, 0.0}, std::pair{s.end, 1.0}}) {
+        if (velocity_zeros(end) > 0 && std::abs(derivative_row(1, u) * a) > equality_check) return false;
+        if (acceleration_zeros(end) > 0 && std::abs(derivative_row(2, u) * a) > equality_check) return false;
+    }
     for (const QuotientMap& quotient : s.quotients)
         if (!(minimum_on_unit(quotient * a) >= margin / 2)) return false;
     return true;
@@ -305,7 +326,7 @@ public:
         for (std::size_t first = 0; first < atoms_.size();) {
             std::size_t last = first;
             while (last + 1 < atoms_.size() && links_[last] == Link::kept) ++last;
-            if (!atoms_[first].representable) {
+            if (atoms_[first].hold || !atoms_[first].representable) {
                 first = last + 1;
                 continue;
             }
@@ -320,7 +341,7 @@ public:
             first = last + 1;
         }
         for (std::size_t k = 0; k < atoms_.size(); ++k)
-            if (atoms_[k].representable && !passes(*atoms_[k].shape, a_[k], options_.margin))
+            if (!atoms_[k].hold && atoms_[k].representable && !passes(*atoms_[k].shape, a_[k], options_.margin))
                 a_[k] = fixed(k, "rounding trouble");
         return a_;
     }
@@ -384,6 +405,14 @@ private:
             if (reach.empty()) return b;
             const Shape& next = *atoms_[b + 1].shape;
             Interval target{c.rhs - reach.hi, c.rhs - reach.lo};  // what ρ z_{b+1} must be
+            if (next.basis.cols() == 0) {  // nothing free (next to a hold): ρ z is 0, up to rounding
+                if (next.own.empty() || target.lo > fixed_match || target.hi < -fixed_match) return b;
+                if (b + 1 < last) {
+                    c = coupling(atoms_[b + 1], atoms_[b + 2]);
+                    reach = {0, 0};  // c.left has no column
+                }
+                continue;
+            }
             if (next.basis.cols() > 1) {  // the track's last atom: does its own range meet the target?
                 if (intersect(range_of(next, c.right), target).empty()) return b;
                 continue;
@@ -413,13 +442,19 @@ private:
         offset_.clear();
         Index n = 0, rows = 0, nonzeros = 0, couplings = 0;
         double top = -infinity;
+        // An atom with nothing free (next to a hold) adds no variable and no
+        // row (its signs hold: own is {0, 0}); a coupling between two such
+        // atoms, found to hold, no row either.
+        auto coupled = [&](std::size_t k) {
+            return k < last && links_[k] == Link::kept &&
+                   atoms_[k].shape->basis.cols() + atoms_[k + 1].shape->basis.cols() > 0;
+        };
         for (std::size_t k = first; k <= last; ++k) {
             const Shape& s = *atoms_[k].shape;
             offset_.push_back(n);
             n += s.basis.cols();
-            rows += s.sign_rows.rows();
-            nonzeros += s.sign_rows.size();
-            couplings += k < last && links_[k] == Link::kept;
+            if (s.basis.cols() > 0) rows += s.sign_rows.rows(), nonzeros += s.sign_rows.size();
+            couplings += coupled(k);
             top = std::max(top, atoms_[k].log_weight);
         }
         QuadraticProgram qp;
@@ -438,12 +473,12 @@ private:
             double w = std::max(weight_floor, std::exp(atoms_[k].log_weight - top));
             qp.hessian.block(o, o, r, r) = w * s.hessian;
             qp.gradient.segment(o, r) = w * s.gradient;
-            for (Index i = 0; i < s.sign_rows.rows(); ++i, ++row) {
+            for (Index i = 0; r > 0 && i < s.sign_rows.rows(); ++i, ++row) {
                 qp.inequalities.startVec(row);
                 for (Index j = 0; j < r; ++j) qp.inequalities.insertBack(row, o + j) = s.sign_rows(i, j);
                 qp.inequality_rhs[row] = s.sigma[i];
             }
-            if (k < last && links_[k] == Link::kept) {
+            if (coupled(k)) {
                 Coupling c = coupling(atoms_[k], atoms_[k + 1]);
                 qp.equalities.startVec(coupling_row);
                 for (Index j = 0; j < r; ++j) qp.equalities.insertBack(coupling_row, o + j) = c.left[j];
@@ -453,9 +488,13 @@ private:
         }
         qp.inequalities.finalize();
         qp.equalities.finalize();
+        out.resize(last - first + 1);
+        if (n == 0) {  // nothing free (atoms next to holds): the fixed quartics
+            for (std::size_t k = first; k <= last; ++k) out[k - first] = atoms_[k].shape->particular;
+            return true;
+        }
         QpResult result = solve_qp(qp);
         if (result.status != QpStatus::optimal) return false;
-        out.resize(last - first + 1);
         for (std::size_t k = first; k <= last; ++k) {
             const Shape& s = *atoms_[k].shape;
             out[k - first] = s.particular + s.basis * result.x.segment(offset_[k - first], s.basis.cols());
@@ -481,15 +520,19 @@ std::array<double, 5> fallback_shape(Kineteme k, AtomEnd start, AtomEnd end) {
     using Shape5 = std::array<double, 5>;
     auto speeding = [](AtomEnd s, AtomEnd e) -> Shape5 {
         bool inflection_end = e == AtomEnd::inflection;
+        if (s == AtomEnd::rest) return inflection_end ? Shape5{0, 0, 0, 2, -1} : Shape5{0, 0, 0, 1, 0};  // the only one; u³
         if (s == AtomEnd::extremum) return inflection_end ? Shape5{0, 0, 1.5, -0.5, 0} : Shape5{0, 0, 1, 0, 0};
         if (s == AtomEnd::inflection) return inflection_end ? Shape5{0, 0.5, 0, 1, -0.5} : Shape5{0, 0.5, 0, 0.5, 0};
         return inflection_end ? Shape5{0, 0.5, 0.75, -0.25, 0} : Shape5{0, 0.5, 0.5, 0, 0};
     };
+    if (is_hold(k)) throw std::invalid_argument("fallback_shape: a hold is constant, it has no shape");
     if (speeds_up(k)) {
-        if (end == AtomEnd::extremum) throw std::invalid_argument("fallback_shape: a speeding-up atom cannot end at an extremum");
+        if (end == AtomEnd::extremum || end == AtomEnd::rest)
+            throw std::invalid_argument("fallback_shape: a speeding-up atom cannot end at an extremum or at rest");
         return speeding(start, end);
     }
-    if (start == AtomEnd::extremum) throw std::invalid_argument("fallback_shape: a slowing-down atom cannot start at an extremum");
+    if (start == AtomEnd::extremum || start == AtomEnd::rest)
+        throw std::invalid_argument("fallback_shape: a slowing-down atom cannot start at an extremum or at rest");
     Shape5 q = speeding(end, start), p{};
     for (int j = 0; j <= 4; ++j) {  // the coefficient of u^j in q(1 - u) is (-1)^j Σ_i q_i C(i, j)
         double sum = 0;
@@ -520,9 +563,12 @@ TrackCurve smooth_curve(const checked::Track& track, double rate, const SmoothOp
         std::string where = "atom " + std::to_string(k) + ": ";
         if (!(std::isfinite(in[k].frames) && in[k].frames > 0)) reject(where + "frames must be finite and positive");
         double d = in[k].displacement;
-        if (!(std::isfinite(d) && d != 0 && (d > 0) == (velocity_sign(in[k].kineteme) > 0)))
+        bool hold = is_hold(in[k].kineteme);
+        if (hold && d != 0) reject(where + "a hold's displacement must be exactly 0");
+        if (!hold && !(std::isfinite(d) && d != 0 && (d > 0) == (velocity_sign(in[k].kineteme) > 0)))
             reject(where + "displacement must be finite, non-zero and of the kineteme's velocity sign");
-        if (k > 0 && classify(in[k - 1].kineteme, in[k].kineteme) != Transition::allowed) reject(where + "transition not allowed");
+        if (k > 0 && classify(in[k - 1].kineteme, in[k].kineteme) != Transition::allowed)
+            reject(where + "transition " + to_char(in[k - 1].kineteme) + "->" + to_char(in[k].kineteme) + " not allowed");
         Piece piece;
         piece.start = frames_before / rate;
         piece.duration = in[k].frames / rate;
@@ -533,6 +579,10 @@ TrackCurve smooth_curve(const checked::Track& track, double rate, const SmoothOp
 
         Atom& a = atoms[k];
         a.kineteme = in[k].kineteme, a.T = piece.duration, a.D = d, a.start_value = value;
+        if (hold) {  // constant; its neighbours' ends at its borders are rest ends
+            a.hold = true;
+            continue;
+        }
         double scaled = d;
         for (int i = 1; i <= 4; ++i) a.representable = a.representable && std::isnormal(scaled /= a.T);
         a.log_weight = 2 * std::log(std::abs(d)) - 5 * std::log(a.T);
@@ -556,6 +606,10 @@ TrackCurve smooth_curve(const checked::Track& track, double rate, const SmoothOp
     for (std::size_t k = 0; k < atoms.size(); ++k) {
         const Atom& m = atoms[k];
         Piece& piece = curve.pieces[k];
+        if (m.hold) {
+            piece.c = {m.start_value, 0, 0, 0, 0};
+            continue;
+        }
         bool ok = m.representable;
         if (ok) {  // c_i = D a_i / T^i, divided step by step
             piece.c[0] = m.start_value;

@@ -10,6 +10,8 @@
 
 namespace hal {
 
+class SourceFile;
+
 // Half-open byte range [begin, end) in a SourceFile's text.
 struct Span {
     std::uint32_t begin = 0;
@@ -20,7 +22,8 @@ enum class Severity { error, warning };
 
 struct Note {
     std::string message;
-    std::optional<Span> span;  // a second place in the same file, if any
+    std::optional<Span> span;          // a second place, if any
+    const SourceFile* file = nullptr;  // the file of `span` when it is not the diagnostic's
 };
 
 struct Diagnostic {
@@ -29,6 +32,9 @@ struct Diagnostic {
     std::string message;
     Span span;
     std::vector<Note> notes;
+    // The file `span` is in, when it is not the one the diagnostics are
+    // rendered against (an imported script's, notation 2).
+    const SourceFile* file = nullptr;
 };
 
 // Collects diagnostics in the order they are found; sorted() orders them by
@@ -40,6 +46,8 @@ public:
 
     const std::vector<Diagnostic>& items() const { return items_; }
     Diagnostic& back() { return items_.back(); }  // contract: not empty
+    // Ordered by file (the rendered file first, then others as they first
+    // appear), then by position.
     std::vector<Diagnostic> sorted() const;
     bool has_errors() const;
     std::size_t size() const { return items_.size(); }

@@ -35,16 +35,18 @@ void render_excerpt(std::ostream& out, const SourceFile& file, Span span) {
 
 }  // namespace
 
-void render_text(std::ostream& out, const SourceFile& file, const Diagnostic& d) {
+void render_text(std::ostream& out, const SourceFile& rendered, const Diagnostic& d) {
+    const SourceFile& file = d.file ? *d.file : rendered;
     LineColumn at = file.locate(d.span.begin);
     out << fmt::format("{}:{}:{}: {}[{}]: {}\n", file.path(), at.line, at.column,
                        severity_name(d.severity), d.code, d.message);
     render_excerpt(out, file, d.span);
     for (const Note& note : d.notes) {
         if (note.span) {
-            LineColumn n = file.locate(note.span->begin);
-            out << fmt::format("{}:{}:{}: note: {}\n", file.path(), n.line, n.column, note.message);
-            render_excerpt(out, file, *note.span);
+            const SourceFile& where = note.file ? *note.file : file;
+            LineColumn n = where.locate(note.span->begin);
+            out << fmt::format("{}:{}:{}: note: {}\n", where.path(), n.line, n.column, note.message);
+            render_excerpt(out, where, *note.span);
         } else {
             out << "note: " << note.message << '\n';
         }
@@ -68,7 +70,8 @@ std::string json_quote(std::string_view text) {
     return out + "\"";
 }
 
-void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d) {
+void render_json(std::ostream& out, const SourceFile& rendered, const Diagnostic& d) {
+    const SourceFile& file = d.file ? *d.file : rendered;
     LineColumn at = file.locate(d.span.begin);
     LineColumn end = file.locate(d.span.end);
     out << fmt::format(
@@ -80,7 +83,9 @@ void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d)
         const Note& note = d.notes[i];
         out << (i ? "," : "") << "{\"message\":" << json_quote(note.message);
         if (note.span) {
-            LineColumn n = file.locate(note.span->begin);
+            const SourceFile& where = note.file ? *note.file : file;
+            LineColumn n = where.locate(note.span->begin);
+            if (&where != &file) out << ",\"file\":" << json_quote(where.path());
             out << fmt::format(",\"line\":{},\"column\":{}", n.line, n.column);
         }
         out << '}';

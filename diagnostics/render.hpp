@@ -15,10 +15,13 @@ namespace hal {
 //    N | source line
 //      |     ^~~~
 //   note: ...
+// `file` is the file the diagnostic is about unless d.file names another; a
+// note's span is in the diagnostic's file unless note.file names another.
 void render_text(std::ostream& out, const SourceFile& file, const Diagnostic& d);
 
 // One JSON object (no trailing newline): {"file":..,"line":..,"column":..,
 // "end_line":..,"end_column":..,"severity":..,"code":..,"message":..,"notes":[..]}
+// (a note in another file than the diagnostic's has its own "file").
 void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d);
 
 // A problem that belongs to no source position (unreadable file, bad usage):

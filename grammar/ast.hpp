@@ -28,7 +28,9 @@ struct Quantity {
 };
 
 // KINETEME DURATION DISPLACEMENT, e.g. "G 14f +3.2". The kineteme is any
-// word here; the checker says whether it is B, G, R or Y.
+// word here; the checker says whether it is B, G, R or Y. A hold (notation
+// 2) is "H DURATION": its displacement's number is empty (the parser also
+// takes one after it, so that the checker can say a hold has none).
 struct Atom {
     Text kineteme;
     Quantity duration;
@@ -103,6 +105,45 @@ struct CommentLine {
 };
 struct BlankLine {};
 
+// ---- notation 2 ---------------------------------------------------------
+
+struct ImportLine {  // import "moves.hal"
+    Text keyword;
+    Text path;  // string literal, quotes included
+    Text comment;
+};
+struct PairLine {  // pair LeftHip RightHip
+    Text keyword;
+    Text left, right;  // joint names (identifier or quoted string)
+    Text comment;
+};
+struct DurationLine {  // duration 2s (inside an action)
+    Text keyword;
+    Quantity duration;
+    Text comment;
+};
+
+// A modifier of a played part ("repeat 3", "mirror", "amplitude 1.2 on
+// LeftKnee.Xrotation"). Any word is read as a keyword here; the checker says
+// which are known. `value.number` is empty when none was written.
+struct Modifier {
+    Text keyword;
+    Quantity value;
+    Text on;  // "on", when a list of tracks follows
+    std::vector<TrackName> tracks;
+};
+
+// "play PART MODIFIER..." starts a layer; "then PART MODIFIER..." plays PART
+// after the parts of the layer above it. PART is an action's name, or
+// "transition DURATION" or "hold DURATION" (then `duration` is set).
+struct PlayLine {
+    Text keyword;  // play | then
+    Text name;
+    Quantity duration;
+    std::vector<Modifier> modifiers;
+    Text comment;
+};
+
 struct ActionLine {  // "action walk"
     Text keyword;
     Text name;  // empty when the line had a syntax error
@@ -113,7 +154,7 @@ struct EndLine {
     Text comment;
 };
 
-using ActionItem = std::variant<Track, CommentLine, BlankLine>;
+using ActionItem = std::variant<Track, CommentLine, BlankLine, DurationLine, PlayLine>;
 
 struct Action {
     ActionLine open;
@@ -122,7 +163,8 @@ struct Action {
     int unparsed_lines = 0;      // lines inside it that had syntax errors
 };
 
-using Item = std::variant<VersionLine, RateLine, SkeletonLine, MetaLine, CommentLine, BlankLine, Action>;
+using Item = std::variant<VersionLine, RateLine, SkeletonLine, MetaLine, CommentLine, BlankLine, Action,
+                          ImportLine, PairLine>;
 
 struct Script {
     std::vector<Item> items;

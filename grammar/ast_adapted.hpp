@@ -16,6 +16,11 @@ BOOST_FUSION_ADAPT_STRUCT(hal::ast::RateLine, keyword, rate)
 BOOST_FUSION_ADAPT_STRUCT(hal::ast::SkeletonLine, keyword, path)
 BOOST_FUSION_ADAPT_STRUCT(hal::ast::MetaLine, keyword, key, value)
 BOOST_FUSION_ADAPT_STRUCT(hal::ast::ActionLine, keyword, name)
+BOOST_FUSION_ADAPT_STRUCT(hal::ast::ImportLine, keyword, path)
+BOOST_FUSION_ADAPT_STRUCT(hal::ast::PairLine, keyword, left, right)
+BOOST_FUSION_ADAPT_STRUCT(hal::ast::DurationLine, keyword, duration)
+BOOST_FUSION_ADAPT_STRUCT(hal::ast::Modifier, keyword, value, on, tracks)
+BOOST_FUSION_ADAPT_STRUCT(hal::ast::PlayLine, keyword, name, duration, modifiers)
 
 // ast::Text is a token, not a container of characters: X3 must assign it
 // whole (the rules build it with raw[] and a semantic action).

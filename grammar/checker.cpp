@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <unordered_map>
 
+#include "diagnostics/closest_name.hpp"
 #include "grammar/channel.hpp"
 #include "grammar/number.hpp"
 #include "grammar/parser.hpp"
@@ -40,6 +42,8 @@ public:
             else if (auto* s = std::get_if<ast::SkeletonLine>(&item)) skeleton(*s);
             else if (auto* m = std::get_if<ast::MetaLine>(&item)) meta(*m);
             else if (auto* a = std::get_if<ast::Action>(&item)) action(*a);
+            else if (auto* i = std::get_if<ast::ImportLine>(&item)) import(*i);
+            else if (auto* p = std::get_if<ast::PairLine>(&item)) pair(*p);
             if (!std::holds_alternative<ast::CommentLine>(item) && !std::holds_alternative<ast::BlankLine>(item))
                 first_statement = false;
         }
@@ -116,9 +120,34 @@ private:
             diag_.error("E010", span(v.keyword), "the 'hal' line must come first (comments aside)");
         Number n;
         if (!number_ok(v.version, n) || !no_unit(v.version, "the notation version")) return;
-        if (n.value != 1 || n.has_sign)
+        if ((n.value != 1 && n.value != 2) || n.has_sign) {
             diag_.error("E011", span(v.version), fmt::format("unsupported notation version {}", v.version.number))
-                .notes.push_back({"this hal reads version 1", std::nullopt});
+                .notes.push_back({"this hal reads versions 1 and 2", std::nullopt});
+            return;
+        }
+        out_.version = version_ = static_cast<int>(n.value);
+    }
+
+    // E021 for a construct of notation 2 in a 'hal 1' file. Returns false
+    // when it was reported. With no valid version line (E010, E011 said so)
+    // nothing is reported.
+    bool version_2(Span where, std::string_view what) {
+        if (version_ != 1) return true;
+        diag_.error("E021", where, fmt::format("{} needs notation version 2", what))
+            .notes.push_back({"write 'hal 2' on the first line: version 2 reads every version 1 script alike",
+                              std::nullopt});
+        return false;
+    }
+
+    void import(const ast::ImportLine& i) {
+        if (!version_2(span(i.keyword), "'import'")) return;
+        out_.imports.push_back({ast::unquote(i.path), span(i.path)});
+    }
+
+    void pair(const ast::PairLine& p) {
+        if (!version_2(span(p.keyword), "'pair'")) return;
+        auto name = [](ast::Text t) { return t.front() == '"' ? ast::unquote(t) : std::string(t); };
+        out_.pairs.push_back({name(p.left), name(p.right), span(p.left), span(p.right)});
     }
 
     void rate(const ast::RateLine& r) {
@@ -155,10 +184,32 @@ private:
                     .notes.push_back({"first defined here", it->second});
         }
         checked::Action result{std::string(a.open.name), {}};
+        result.span = span(a.open.name.empty() ? a.open.keyword : a.open.name);
         std::unordered_map<std::string, Span> names;
         std::vector<std::pair<const ast::Track*, double>> timed;  // valid quantitative tracks
-        bool any_track = false;
+        bool any_track = false, any_play = false;
+        const ast::DurationLine* stated = nullptr;
         for (const ast::ActionItem& item : a.items) {
+            if (auto* d = std::get_if<ast::DurationLine>(&item)) {
+                if (!version_2(span(d->keyword), "'duration'")) continue;
+                if (stated) {
+                    diag_.error("E081", span(d->keyword), "duplicate 'duration' line")
+                        .notes.push_back({"first given here", span(stated->keyword)});
+                    continue;
+                }
+                stated = d;
+                double frames = 0;
+                if (duration(d->duration, frames)) {
+                    result.frames = frames;
+                    result.duration_span = span(d->duration);
+                }
+                continue;
+            }
+            if (auto* p = std::get_if<ast::PlayLine>(&item)) {
+                any_play = true;
+                if (version_2(span(p->keyword), fmt::format("'{}'", p->keyword))) play(*p, result);
+                continue;
+            }
             auto* t = std::get_if<ast::Track>(&item);
             if (!t) continue;
             any_track = true;
@@ -174,9 +225,154 @@ private:
             if (ok) result.tracks.push_back(std::move(track));
         }
         durations_agree(timed);
-        if (!any_track && a.unparsed_lines == 0)
+        if (result.frames && !timed.empty()) stated_duration_agrees(*result.frames, result.duration_span, timed);
+        if (!any_track && !any_play && a.unparsed_lines == 0)
             diag_.error("E019", span(a.open.name), fmt::format("action '{}' has no tracks", a.open.name));
         out_.actions.push_back(std::move(result));
+    }
+
+    // E080: a stated duration against the tracks' (when they agree among
+    // themselves; E031 reports them otherwise).
+    void stated_duration_agrees(double frames, Span where, const std::vector<std::pair<const ast::Track*, double>>& timed) {
+        double tracks = timed.front().second;
+        for (const auto& t : timed)
+            if (std::fabs(t.second - tracks) > duration_tolerance) return;
+        if (std::fabs(frames - tracks) <= duration_tolerance) return;
+        const ast::TrackName& name = timed.front().first->head.name;
+        diag_.error("E080", where, fmt::format("the action's duration is {:g} frames, but its tracks last {:g}", frames, tracks))
+            .notes.push_back({fmt::format("{}.{} lasts {:g} frames", name.joint, name.channel, tracks), span(name)});
+    }
+
+    // ---- played parts -----------------------------------------------------
+
+    void play(const ast::PlayLine& line, checked::Action& action) {
+        if (line.keyword == "then" && action.layers.empty()) {
+            diag_.error("E082", span(line.keyword), "'then' without a 'play' line above it")
+                .notes.push_back({"a layer starts with 'play PART'; 'then PART' plays the next part after it",
+                                  std::nullopt});
+            return;
+        }
+        checked::Played part;
+        part.span = span(line.name);
+        if (!line.duration.number.empty()) {
+            part.kind = line.name == "hold" ? checked::Played::Kind::hold : checked::Played::Kind::transition;
+            if (!duration(line.duration, part.frames)) return;
+        } else {
+            part.name = std::string(line.name);
+        }
+        bool ok = true;
+        for (const ast::Modifier& m : line.modifiers) {
+            checked::Modifier modifier;
+            if (this->modifier(m, modifier)) part.modifiers.push_back(std::move(modifier));
+            else ok = false;
+        }
+        if (!ok) return;
+        if (line.keyword == "play") action.layers.emplace_back();
+        action.layers.back().parts.push_back(std::move(part));
+    }
+
+    // Checks one modifier and fills `out`; false when it has an error.
+    bool modifier(const ast::Modifier& m, checked::Modifier& out) {
+        using Kind = checked::Modifier::Kind;
+        static const std::pair<std::string_view, Kind> known[] = {
+            {"repeat", Kind::repeat}, {"mirror", Kind::mirror}, {"phase", Kind::phase},
+            {"speed", Kind::speed},   {"duration", Kind::duration}, {"amplitude", Kind::amplitude}};
+        out.span = span(m.keyword);
+        const auto* entry = std::find_if(std::begin(known), std::end(known), [&](const auto& k) { return k.first == m.keyword; });
+        if (entry == std::end(known)) {
+            Diagnostic& d = diag_.error("E083", span(m.keyword), fmt::format("unknown modifier '{}'", m.keyword));
+            std::vector<std::string> names;
+            for (const auto& k : known) names.emplace_back(k.first);
+            if (auto guess = closest_name(m.keyword, names))
+                d.notes.push_back({fmt::format("did you mean '{}'?", *guess), std::nullopt});
+            else
+                d.notes.push_back({"modifiers are repeat N, mirror, phase F, speed F, duration TIME and amplitude F",
+                                   std::nullopt});
+            return false;
+        }
+        out.kind = entry->second;
+        bool has_value = !m.value.number.empty();
+        if (out.kind != Kind::amplitude && (!m.on.empty() || !m.tracks.empty())) {
+            Span where = !m.on.empty() ? span(m.on) : span(m.tracks.front());
+            diag_.error("E084", where, fmt::format("'{}' takes no tracks", m.keyword))
+                .notes.push_back({"only amplitude is given tracks: 'amplitude 1.2 on LeftKnee.Xrotation'", std::nullopt});
+            return false;
+        }
+        if (out.kind == Kind::mirror) {
+            if (!has_value) return true;
+            diag_.error("E084", span(m.value), "'mirror' takes no value");
+            return false;
+        }
+        static const std::pair<Kind, std::string_view> examples[] = {
+            {Kind::repeat, "a count (e.g. repeat 3)"},      {Kind::phase, "a fraction or a time (e.g. phase 0.5 or phase 66f)"},
+            {Kind::speed, "a factor (e.g. speed 0.75)"},    {Kind::duration, "a time (e.g. duration 2s)"},
+            {Kind::amplitude, "a factor (e.g. amplitude 1.2)"}};
+        std::string_view example;
+        for (const auto& e : examples)
+            if (e.first == out.kind) example = e.second;
+        if (!has_value) {
+            diag_.error("E084", span(m.keyword), fmt::format("'{}' needs {}", m.keyword, example));
+            return false;
+        }
+        if (out.kind == Kind::duration) return duration(m.value, out.value);
+        if (out.kind == Kind::phase && !m.value.unit.empty()) {
+            out.in_frames = true;
+            if (m.value.unit == "deg") {
+                diag_.error("E051", span(m.value.unit), "unit 'deg' does not fit a phase")
+                    .notes.push_back({"a phase is a fraction of the cycle (phase 0.5) or a time (phase 66f)", std::nullopt});
+                return false;
+            }
+            if (m.value.unit != "f" && m.value.unit != "s" && m.value.unit != "ms") {
+                unknown_unit(m.value.unit);
+                return false;
+            }
+            Number n;
+            if (!number_ok(m.value, n)) return false;
+            if (n.value == 0) return true;  // duration() wants a positive time
+            return duration(m.value, out.value);
+        }
+        Number n;
+        if (!number_ok(m.value, n)) return false;
+        if (!no_unit(m.value, fmt::format("'{}'", m.keyword))) return false;
+        out.value = n.value;
+        switch (out.kind) {
+            case Kind::repeat:
+                if (n.value >= 1 && n.value == std::floor(n.value)) break;
+                diag_.error("E084", span(m.value), fmt::format("repeat count {} is not a whole number of at least 1", m.value.number));
+                return false;
+            case Kind::phase:
+                if (n.value >= 0 && n.value < 1) break;
+                diag_.error("E084", span(m.value), fmt::format("phase {} is not a fraction in [0, 1)", m.value.number))
+                    .notes.push_back({"a fraction of the part's cycle (phase 0.5), or a time into it (phase 66f, phase 0.55s)",
+                                      std::nullopt});
+                return false;
+            case Kind::speed:
+            case Kind::amplitude:
+                if (n.value > 0) break;
+                diag_.error("E084", span(m.value), fmt::format("{} factor {} is not positive", m.keyword, m.value.number))
+                    .notes.push_back({out.kind == Kind::speed
+                                          ? "speed 2 plays twice as fast, speed 0.5 half as fast"
+                                          : "amplitude 1.5 makes every displacement half as large again; mirror flips sides",
+                                      std::nullopt});
+                return false;
+            default: break;
+        }
+        if (out.kind == Kind::amplitude) {
+            if (!m.on.empty() && m.tracks.empty()) {
+                diag_.error("E084", span(m.on), "'on' needs at least one track (joint.channel)");
+                return false;
+            }
+            if (m.on.empty() && !m.tracks.empty()) {
+                diag_.error("E084", span(m.tracks.front()), "write 'on' before the tracks: 'amplitude 1.2 on LeftKnee.Xrotation'");
+                return false;
+            }
+            for (const ast::TrackName& t : m.tracks) {
+                std::string joint = t.joint.front() == '"' ? ast::unquote(t.joint) : std::string(t.joint);
+                out.tracks.push_back(joint + "." + std::string(t.channel));
+                out.track_spans.push_back(span(t));
+            }
+        }
+        return true;
     }
 
     // The tracks of an action last alike. The reference is the total most of
@@ -205,6 +401,7 @@ private:
         const ast::TrackName& name = t.head.name;
         out.joint = name.joint.front() == '"' ? ast::unquote(name.joint) : std::string(name.joint);
         out.channel = std::string(name.channel);
+        out.span = span(name);
         std::optional<ChannelKind> kind = channel_kind(name.channel);
         if (!kind)
             diag_.error("E032", span(name.channel), fmt::format("unknown channel '{}'", name.channel))
@@ -234,7 +431,13 @@ private:
                 if (k && previous_kineteme) transition(*previous_kineteme, *k, previous->kineteme, atom->kineteme, false);
                 checked::Atom result{k.value_or(Kineteme::B), 0, 0};
                 duration(atom->duration, result.frames);
-                displacement(atom->displacement, k, kind, result.displacement);
+                if (atom->kineteme == "H") {
+                    if (!atom->displacement.number.empty())
+                        diag_.error("E055", span(atom->displacement), "a hold has no displacement")
+                            .notes.push_back({"write 'H DURATION': the DOF keeps its value", std::nullopt});
+                } else {
+                    displacement(atom->displacement, k, kind, result.displacement);
+                }
                 out.atoms.push_back(result);
                 out.word.push_back(result.kineteme);
                 previous = atom;
@@ -246,7 +449,10 @@ private:
 
     std::optional<Kineteme> kineteme(ast::Text text) {
         if (text.size() == 1)
-            if (auto k = kineteme_from_char(text[0])) return k;
+            if (auto k = kineteme_from_char(text[0])) {
+                if (*k == Kineteme::H && !version_2(span(text), "a hold (H)")) return std::nullopt;
+                return k;
+            }
         diag_.error("E040", span(text), fmt::format("unknown kineteme '{}'", text))
             .notes.push_back({"kinetemes are B (velocity +, acceleration +), G (+, -), R (-, -) and Y (-, +)",
                               std::nullopt});
@@ -303,6 +509,22 @@ private:
                                                   to_char(b)),
                                       span(at_a)});
                 return;
+            case Transition::cannot_stop:
+                diag_.error("E053", where,
+                            fmt::format("forbidden transition {}: a curve that is speeding up cannot come to rest",
+                                        arrow(a, b)))
+                    .notes.push_back({fmt::format("decelerate first: {}\u2192{}\u2192H", to_char(a),
+                                                  a == Kineteme::B ? 'G' : 'Y'),
+                                      span(at_a)});
+                return;
+            case Transition::cannot_start:
+                diag_.error("E054", where,
+                            fmt::format("forbidden transition {}: motion from rest speeds up, it cannot start "
+                                        "decelerating", arrow(a, b)))
+                    .notes.push_back({fmt::format("start with {0}: H\u2192{0}\u2192{1}",
+                                                  b == Kineteme::G ? 'B' : 'R', to_char(b)),
+                                      span(at_a)});
+                return;
         }
     }
 
@@ -327,12 +549,13 @@ private:
         return false;
     }
 
-    void duration(const ast::Quantity& q, double& frames) {
+    // Reads a duration into frames; false (reported) when it has a problem.
+    bool duration(const ast::Quantity& q, double& frames) {
         Number n;
-        if (!number_ok(q, n)) return;
+        if (!number_ok(q, n)) return false;
         if (q.unit.empty()) {
             diag_.error("E049", span(q), "duration needs a unit: f (frames), s or ms");
-            return;
+            return false;
         }
         double per_unit;
         if (q.unit == "f") per_unit = 1;
@@ -343,18 +566,19 @@ private:
                 diag_.error("E051", span(q.unit), "unit 'deg' does not fit a duration");
             else
                 unknown_unit(q.unit);
-            return;
+            return false;
         }
         if (n.value <= 0) {
             diag_.error("E047", span(q), "duration must be positive");
-            return;
+            return false;
         }
         if (q.unit == "f" && n.value != std::floor(n.value)) {
             diag_.error("E048", span(q), fmt::format("frame count {} is not a whole number", q.number))
                 .notes.push_back({"durations between frames are written in seconds (e.g. 0.1s)", std::nullopt});
-            return;
+            return false;
         }
         frames = n.value * per_unit;
+        return true;
     }
 
     void displacement(const ast::Quantity& q, std::optional<Kineteme> k, std::optional<ChannelKind> kind,
@@ -385,6 +609,7 @@ private:
     const SourceFile& file_;
     Diagnostics& diag_;
     checked::Script out_;
+    int version_ = 0;  // 0 until a valid version line
     bool version_seen_ = false;
     bool rate_seen_ = false;
     std::optional<Span> first_version_, first_rate_, first_skeleton_;

@@ -137,6 +137,10 @@ private:
         if (first == "rate") return header<ast::RateLine>(p, end, grammar::parse_rate);
         if (first == "skeleton") return header<ast::SkeletonLine>(p, end, grammar::parse_skeleton);
         if (first == "meta") return header<ast::MetaLine>(p, end, grammar::parse_meta);
+        if (first == "import") return header<ast::ImportLine>(p, end, grammar::parse_import);
+        if (first == "pair") return header<ast::PairLine>(p, end, grammar::parse_pair);
+        if (first == "duration") return duration_line(p, end);
+        if (first == "play" || first == "then") return play_line(p, end);
         if (first == "action") return action_line(p, end);
         if (first == "end" || first.substr(0, 4) == "end#") return end_line(p, end);
         if (*p == '|') return continuation_line(p, end);
@@ -198,6 +202,54 @@ private:
             return;
         }
         action->items.emplace_back(ast::Track{line, {}});
+    }
+
+    // An action statement that is not a track ('duration', 'play', 'then')
+    // outside an action is E015, like a track.
+    ast::Action* action_for_statement(const char* p, const char* end) {
+        ast::Action* action = open_action();
+        if (!action)
+            diagnostics_.error("E015", span(p, p + token_at(p, end).size()),
+                               fmt::format("'{}' outside an action", token_at(p, end)))
+                .notes.push_back({"it goes between 'action NAME' and 'end'", std::nullopt});
+        return action;
+    }
+
+    void duration_line(const char* p, const char* end) {
+        ast::Action* action = action_for_statement(p, end);
+        if (!action) return;
+        ast::DurationLine line;
+        auto error = grammar::parse_duration(p, end, line);
+        if (error) syntax_error(error->where, end, error->expected);
+        if (error || !finish(p, end, line.comment, "end of line")) {
+            ++action->unparsed_lines;
+            return;
+        }
+        action->items.emplace_back(std::move(line));
+    }
+
+    // "play|then NAME MODIFIER..." or "play|then transition|hold DURATION MODIFIER...".
+    void play_line(const char* p, const char* end) {
+        ast::Action* action = action_for_statement(p, end);
+        if (!action) return;
+        ast::PlayLine line;
+        auto error = grammar::parse_play(p, end, line);
+        if (error) syntax_error(error->where, end, error->expected);
+        bool timed = !error && (line.name == "transition" || line.name == "hold");
+        if (!error && timed && line.duration.number.empty()) {
+            syntax_error(line.name.data() + line.name.size(), end,
+                         fmt::format("the {}'s duration (e.g. 0.4s)", line.name));
+            error = grammar::SyntaxError{};
+        } else if (!error && !timed && !line.duration.number.empty()) {
+            syntax_error(line.duration.number.data(), end,
+                         "a modifier (repeat, mirror, phase, speed, duration or amplitude)");
+            error = grammar::SyntaxError{};
+        }
+        if (error || !finish(p, end, line.comment, "a modifier (repeat, mirror, phase, speed, duration or amplitude)")) {
+            ++action->unparsed_lines;
+            return;
+        }
+        action->items.emplace_back(std::move(line));
     }
 
     // A '|' line extends the quantitative track right above it; comment lines

@@ -27,6 +27,8 @@ void pad_left(std::string& out, std::uint32_t width, std::uint32_t used) {
     if (width > used) out.append(width - used, ' ');
 }
 
+// A hold ("H 30f") leaves its displacement column blank, so the atoms after
+// it stay in their columns; at the end of a line it ends there.
 void append_atoms(std::string& out, const std::vector<ast::Atom>& atoms, const Widths& w) {
     for (std::size_t i = 0; i < atoms.size(); ++i) {
         out += i ? "  " : " ";
@@ -34,6 +36,10 @@ void append_atoms(std::string& out, const std::vector<ast::Atom>& atoms, const W
         out += ' ';
         pad_left(out, w.duration, width_of(atoms[i].duration));
         append(out, atoms[i].duration);
+        if (atoms[i].displacement.number.empty()) {
+            if (i + 1 < atoms.size()) out.append(w.displacement + 1, ' ');
+            continue;
+        }
         out += ' ';
         pad_left(out, w.displacement, width_of(atoms[i].displacement));
         append(out, atoms[i].displacement);
@@ -92,6 +98,51 @@ private:
         out_.append(m.value);
         end_line(out_, m.comment);
     }
+    void print(const ast::ImportLine& i) {
+        out_.append(i.keyword);
+        out_ += ' ';
+        out_.append(i.path);
+        end_line(out_, i.comment);
+    }
+    void print(const ast::PairLine& p) {
+        out_.append(p.keyword);
+        out_ += ' ';
+        out_.append(p.left);
+        out_ += ' ';
+        out_.append(p.right);
+        end_line(out_, p.comment);
+    }
+    void print(const ast::DurationLine& d) {
+        out_ += "  ";
+        keyword_line(d.keyword, d.duration, d.comment);
+    }
+    void print(const ast::PlayLine& p) {
+        out_ += "  ";
+        out_.append(p.keyword);
+        out_ += ' ';
+        out_.append(p.name);
+        if (!p.duration.number.empty()) {
+            out_ += ' ';
+            append(out_, p.duration);
+        }
+        for (const ast::Modifier& m : p.modifiers) {
+            out_ += ' ';
+            out_.append(m.keyword);
+            if (!m.value.number.empty()) {
+                out_ += ' ';
+                append(out_, m.value);
+            }
+            if (!m.on.empty()) {
+                out_ += ' ';
+                out_.append(m.on);
+            }
+            for (const ast::TrackName& t : m.tracks) {
+                out_ += ' ';
+                out_ += track_name(t);
+            }
+        }
+        end_line(out_, p.comment);
+    }
     void print(const ast::CommentLine& c) {
         out_.append(c.comment);
         out_ += '\n';
@@ -132,8 +183,12 @@ private:
             if (auto* c = std::get_if<ast::CommentLine>(&item)) {
                 out_ += "  ";
                 print(*c);
+            } else if (auto* t = std::get_if<ast::Track>(&item)) {
+                print(*t, widths);
+            } else if (auto* d = std::get_if<ast::DurationLine>(&item)) {
+                print(*d);
             } else {
-                print(std::get<ast::Track>(item), widths);
+                print(std::get<ast::PlayLine>(item));
             }
         }
         out_ += "end";

@@ -44,6 +44,9 @@ std::string write_script(const checked::Script& script, const ScriptWriteOptions
     for (const auto& [key, value] : script.meta) text += "meta " + key + " " + quoted(value) + "\n";
     for (const checked::Action& action : script.actions) {
         text += "\naction " + action.name + "\n";
+        bool timed = false;
+        for (const checked::Track& track : action.tracks) timed |= track.form == checked::TrackForm::quantitative;
+        if (action.frames && !timed) text += "  duration " + duration(*action.frames, script.rate) + "\n";
         for (const checked::Track& track : action.tracks) {
             text += "  " + (is_identifier(track.joint) ? track.joint : quoted(track.joint)) + "." + track.channel;
             switch (track.form) {
@@ -58,8 +61,11 @@ std::string write_script(const checked::Script& script, const ScriptWriteOptions
                         if (i > 0 && i % static_cast<std::size_t>(std::max(1, options.atoms_per_line)) == 0)
                             text += "\n    |";
                         const checked::Atom& a = track.atoms[i];
-                        text += fmt::format(" {} {} {}", to_char(a.kineteme), duration(a.frames, script.rate),
-                                            signed_number(a.displacement));
+                        if (is_hold(a.kineteme))
+                            text += fmt::format(" H {}", duration(a.frames, script.rate));
+                        else
+                            text += fmt::format(" {} {} {}", to_char(a.kineteme), duration(a.frames, script.rate),
+                                                signed_number(a.displacement));
                     }
                     break;
             }

@@ -3,6 +3,10 @@
 // to the same values: numbers are written in their shortest form that
 // round-trips exactly, displacements with their sign, durations in frames
 // ("12f") when whole, and otherwise in seconds (then exact to rounding).
+// Flat scripts only (layers, imports and pairs are not written): holds as
+// "H 30f", a stated duration as a 'duration' line when the action has no
+// quantitative track (otherwise it is the tracks' own); the version line is
+// the script's.
 #pragma once
 
 #include <string>

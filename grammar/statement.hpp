@@ -30,6 +30,10 @@ Result parse_skeleton(const char*& first, const char* last, ast::SkeletonLine& o
 Result parse_meta(const char*& first, const char* last, ast::MetaLine& out);
 Result parse_action(const char*& first, const char* last, ast::ActionLine& out);
 Result parse_track(const char*& first, const char* last, ast::TrackLine& out);
+Result parse_import(const char*& first, const char* last, ast::ImportLine& out);
+Result parse_pair(const char*& first, const char* last, ast::PairLine& out);
+Result parse_duration(const char*& first, const char* last, ast::DurationLine& out);
+Result parse_play(const char*& first, const char* last, ast::PlayLine& out);
 // The atoms after a continuation line's '|'.
 Result parse_atoms(const char*& first, const char* last, std::vector<ast::Atom>& out);
 

@@ -85,7 +85,15 @@ x3::rule<class track_body_class, ast::TrackBody> const track_body =
     "'= value', ': WORD' or 'INITIAL | atoms'";
 x3::rule<class track_class, ast::TrackLine> const track = "a track";
 
-auto const atom_def = kineteme > duration > displacement;
+// A hold is "H DURATION"; a displacement after it is read so that the
+// checker can say a hold has none.
+x3::rule<class hold_letter_class, ast::Text> const hold_letter = "a hold (H)";
+x3::rule<class hold_atom_class, ast::Atom> const hold_atom = "a hold (e.g. H 30f)";
+x3::rule<class move_atom_class, ast::Atom> const move_atom = "an atom (e.g. G 14f +3.2)";
+auto const hold_letter_def = raw[lexeme[lit('H') >> !(alnum | '_')]][to_text];
+auto const hold_atom_def = hold_letter > duration >> -displacement;
+auto const move_atom_def = kineteme > duration > displacement;
+auto const atom_def = hold_atom | move_atom;
 auto const atom_list_def = *atom;
 auto const joint_def = string_literal | identifier;
 auto const channel_def = raw[lexeme[alpha >> *alnum]][to_text];
@@ -115,10 +123,33 @@ auto const meta_line_def = keyword > meta_key > string_literal;
 auto const action_name_def = identifier;
 auto const action_line_def = keyword > action_name;
 
+// ---- notation 2: imports, pairs, durations, played parts ----------------------
+
+x3::rule<class import_line_class, ast::ImportLine> const import_line = "'import \"PATH\"'";
+x3::rule<class pair_line_class, ast::PairLine> const pair_line = "'pair LEFT RIGHT'";
+x3::rule<class duration_line_class, ast::DurationLine> const duration_line = "'duration TIME'";
+x3::rule<class word_token_class, ast::Text> const modifier_keyword =
+    "a modifier (repeat, mirror, phase, speed, duration or amplitude)";
+x3::rule<class on_keyword_class, ast::Text> const on_keyword = "'on'";
+x3::rule<class modifier_class, ast::Modifier> const modifier = "a modifier";
+x3::rule<class part_name_class, ast::Text> const part_name = "an action name, 'transition' or 'hold'";
+x3::rule<class play_line_class, ast::PlayLine> const play_line = "'play ACTION'";
+
+auto const import_line_def = keyword > string_literal;
+auto const pair_line_def = keyword > joint > joint;
+auto const duration_line_def = keyword > duration;
+auto const modifier_keyword_def = raw[lexeme[alpha >> *(alnum | '_')]][to_text];
+auto const on_keyword_def = raw[lexeme[lit("on") >> !(alnum | '_')]][to_text];
+auto const modifier_def = modifier_keyword >> -value >> -on_keyword >> *track_name;
+auto const part_name_def = identifier;
+auto const play_line_def = keyword > part_name >> -duration >> *modifier;
+
 BOOST_SPIRIT_DEFINE(keyword, identifier, string_literal, closing_quote, number, unit, kineteme,
                     word, duration, displacement, value, rate_value, version_value, atom,
                     atom_list, joint, channel, track_name, bar, constant_body, word_body,
                     atoms_body, track_body, track, version_line, rate_line, skeleton_line,
-                    meta_key, meta_line, action_name, action_line)
+                    meta_key, meta_line, action_name, action_line, hold_letter, hold_atom, move_atom,
+                    import_line, pair_line, duration_line, modifier_keyword, on_keyword, modifier, part_name,
+                    play_line)
 
 }  // namespace hal::grammar::rules

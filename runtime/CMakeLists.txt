@@ -8,6 +8,7 @@ add_library(hal_runtime
   bvh_reader.cpp
   bvh_writer.cpp
   forward_kinematics.cpp
+  mirror.cpp
   rotation.cpp
   skeleton.cpp
   unwrap.cpp

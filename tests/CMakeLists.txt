@@ -30,6 +30,7 @@ add_executable(hal_unit_tests
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
+  unit/mirror_test.cpp
   unit/motion_error_test.cpp
   unit/opensim_mot_test.cpp
   unit/paper_synthesis_test.cpp

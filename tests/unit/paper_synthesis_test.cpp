@@ -31,8 +31,9 @@ Track track_of(double initial, const std::vector<Atom>& atoms) {
 
 Kineteme K(char c) { return *kineteme_from_char(c); }
 
-// Table 1, written out: at each end, which derivative is zero (1 or 2) and the
-// sign of the other one; the interior signs of x' and x''.
+// Table 1, written out: at each end, which derivative is zero (1 or 2, or 0
+// for both: a rest end, next to a hold) and the sign of the other one; the
+// interior signs of x' and x''.
 struct Row {
     const char* context;  // previous, current, next
     int start_zero, start_sign, end_zero, end_sign, velocity, acceleration;
@@ -43,6 +44,12 @@ constexpr Row table1[] = {
     {"GRY", 1, -1, 2, -1, -1, -1}, {"YRY", 2, -1, 2, -1, -1, -1},
     {"RYB", 2, -1, 1, +1, -1, +1}, {"RYR", 2, -1, 2, -1, -1, +1},
 };
+// The rows next to a hold (paper_synthesis.hpp, below Table 1's line).
+constexpr Row hold_rows[] = {
+    {"HBG", 0, 0, 2, +1, +1, +1}, {"BGH", 2, +1, 0, 0, +1, -1},
+    {"HRY", 0, 0, 2, -1, -1, -1}, {"RYH", 2, -1, 0, 0, -1, +1},
+};
+bool is_rest_row(const Row& r) { return r.start_zero == 0 || r.end_zero == 0; }
 
 // The neighbour a track end stands for (paper_synthesis.hpp): before B/R the
 // extremum, before G/Y the only predecessor; after G/Y the extremum, after
@@ -55,6 +62,8 @@ const Row& row_of(const Track& t, std::size_t k) {
     std::string context{k > 0 ? to_char(t.atoms[k - 1].kineteme) : implied_previous(cur), cur,
                         k + 1 < t.atoms.size() ? to_char(t.atoms[k + 1].kineteme) : implied_next(cur)};
     for (const Row& r : table1)
+        if (context == r.context) return r;
+    for (const Row& r : hold_rows)
         if (context == r.context) return r;
     ADD_FAILURE() << "no Table 1 row for " << context;
     return table1[0];
@@ -176,17 +185,27 @@ void expect_least_jerk(const std::array<double, 5>& ours, double d, const Row& r
     EXPECT_LE(jerk(ours), best * (1 + 1e-7) + 1e-12) << r.context;
 }
 
+// An end's conditions: the zero derivative (both at a rest end: |x'| and
+// |x''| below 1e-9 of D/T and D/T²) and the other one's sign.
+void expect_end(const Piece& p, double tau, double d, int zero, int sign, const char* context) {
+    double T = p.duration;
+    double scale[] = {std::abs(d), std::abs(d) / T, std::abs(d) / (T * T)};  // of x, x', x''
+    for (int k : {1, 2}) {
+        if (zero == 0 || zero == k) {
+            EXPECT_LE(std::abs(p.derivative(k, tau)), 1e-9 * scale[k]) << context << " x^(" << k << ") at " << tau;
+        } else {
+            EXPECT_GT(sign * p.derivative(k, tau), 1e-6 * scale[k]) << context << " x^(" << k << ") at " << tau;
+        }
+    }
+}
+
 // All of an atom's conditions on the piece itself (seconds, real units).
 void expect_atom(const Piece& p, double start_value, double d, const Row& r, int points = 100) {
     double T = p.duration;
-    double scale[] = {std::abs(d), std::abs(d) / T, std::abs(d) / (T * T)};  // of x, x', x''
     EXPECT_NEAR(p.value(0), start_value, value_tolerance(d, start_value)) << r.context;
     EXPECT_NEAR(p.value(T), start_value + d, value_tolerance(d, start_value + d)) << r.context;
-    EXPECT_LE(std::abs(p.derivative(r.start_zero, 0)), 1e-9 * scale[r.start_zero]) << r.context;
-    EXPECT_LE(std::abs(p.derivative(r.end_zero, T)), 1e-9 * scale[r.end_zero]) << r.context;
-    int other_start = 3 - r.start_zero, other_end = 3 - r.end_zero;
-    EXPECT_GT(r.start_sign * p.derivative(other_start, 0), 1e-6 * scale[other_start]) << r.context;
-    EXPECT_GT(r.end_sign * p.derivative(other_end, T), 1e-6 * scale[other_end]) << r.context;
+    expect_end(p, 0, d, r.start_zero, r.start_sign, r.context);
+    expect_end(p, T, d, r.end_zero, r.end_sign, r.context);
     for (int i = 1; i <= points; ++i) {
         double tau = T * i / (points + 1);
         ASSERT_GT(r.velocity * p.derivative(1, tau), 0) << r.context << " at " << i;
@@ -194,8 +213,19 @@ void expect_atom(const Piece& p, double start_value, double d, const Row& r, int
     }
 }
 
-// Every atom of the track: its row's conditions, least jerk, and the pieces'
-// times; no notes.
+// The unique shapes next to a hold (paper_synthesis.hpp): from rest to an
+// inflection p = 2u³ - u⁴, from an inflection to rest p = 2u - 2u³ + u⁴.
+constexpr std::array<double, 5> from_rest{0, 0, 0, 2, -1}, to_rest{0, 2, 0, -2, 1};
+
+// A hold's piece: its value, exactly, and nothing else.
+void expect_hold(const Piece& p, double value) {
+    EXPECT_EQ(p.c[0], value);
+    for (int i = 1; i <= 4; ++i) EXPECT_EQ(p.c[i], 0) << "c" << i;
+}
+
+// Every atom of the track: a hold its constant piece, the others their row's
+// conditions, least jerk (or, next to a hold, the unique shape), and the
+// pieces' times; no notes.
 void expect_track(const Track& t, double rate, const PaperOptions& options = {}) {
     std::vector<SynthesisNote> notes;
     TrackCurve curve = paper_curve(t, rate, options, &notes);
@@ -204,13 +234,23 @@ void expect_track(const Track& t, double rate, const PaperOptions& options = {})
     double value = t.initial, frames = 0;
     for (std::size_t k = 0; k < t.atoms.size(); ++k) {
         const Piece& p = curve.pieces[k];
-        const Row& r = row_of(t, k);
         EXPECT_DOUBLE_EQ(p.start, frames / rate);
         EXPECT_DOUBLE_EQ(p.duration, t.atoms[k].frames / rate);
-        expect_atom(p, value, t.atoms[k].displacement, r);
-        expect_least_jerk(normalized(p, t.atoms[k].displacement), t.atoms[k].displacement, r, options.margin);
-        value += t.atoms[k].displacement;
         frames += t.atoms[k].frames;
+        if (is_hold(t.atoms[k].kineteme)) {
+            expect_hold(p, value);
+            continue;
+        }
+        const Row& r = row_of(t, k);
+        double d = t.atoms[k].displacement;
+        expect_atom(p, value, d, r);
+        if (is_rest_row(r)) {
+            std::array<double, 5> a = normalized(p, d), expected = r.start_zero == 0 ? from_rest : to_rest;
+            for (int i = 1; i <= 4; ++i) EXPECT_NEAR(a[i], expected[i], 1e-12) << r.context << " a" << i;
+        } else {
+            expect_least_jerk(normalized(p, d), d, r, options.margin);
+        }
+        value += d;
     }
 }
 
@@ -435,6 +475,189 @@ TEST(PaperSynthesis, RejectsWhatBreaksTheContract) {
     bad([](Track& t) { t.initial = NAN; });
     bad([](Track& t) { t.atoms.clear(); });
     bad([](Track& t) { t.form = checked::TrackForm::qualitative; });
+}
+
+// ---- holds (H: the value held, velocity and acceleration 0) ----------------
+
+double signed_size(char k, double size) { return k == 'H' ? 0 : (k == 'B' || k == 'G') ? size : -size; }
+
+Track word_track(double initial, const std::string& word, const std::vector<double>& frames,
+                 const std::vector<double>& sizes) {
+    std::vector<Atom> atoms;
+    for (std::size_t i = 0; i < word.size(); ++i)
+        atoms.push_back({K(word[i]), frames[i % frames.size()], signed_size(word[i], sizes[i % sizes.size()])});
+    return track_of(initial, atoms);
+}
+
+// At every border the values meet exactly; at a hold's border the moving
+// side has |x'| and |x''| below 1e-9 of D/T and D/T², and the hold side is 0.
+void expect_hold_borders(const Track& t, const TrackCurve& c) {
+    for (std::size_t k = 0; k + 1 < t.atoms.size(); ++k) {
+        const Piece &a = c.pieces[k], &b = c.pieces[k + 1];
+        double end = a.value(a.duration), start = b.value(0);
+        EXPECT_NEAR(end, start, value_tolerance(t.atoms[k].displacement, start)) << "border " << k;
+        bool left_hold = is_hold(t.atoms[k].kineteme), right_hold = is_hold(t.atoms[k + 1].kineteme);
+        if (!left_hold && !right_hold) continue;
+        const Piece& moving = left_hold ? b : a;
+        double tau = left_hold ? 0 : a.duration, d = t.atoms[left_hold ? k + 1 : k].displacement;
+        EXPECT_LE(std::abs(moving.derivative(1, tau)), 1e-9 * std::abs(d) / moving.duration) << "border " << k;
+        EXPECT_LE(std::abs(moving.derivative(2, tau)), 1e-9 * std::abs(d) / (moving.duration * moving.duration))
+            << "border " << k;
+        const Piece& held = left_hold ? a : b;
+        double held_tau = left_hold ? a.duration : 0;
+        EXPECT_EQ(held.derivative(1, held_tau), 0) << "border " << k;
+        EXPECT_EQ(held.derivative(2, held_tau), 0) << "border " << k;
+        EXPECT_EQ(held.value(held_tau), held.c[0]) << "border " << k;
+    }
+}
+
+// The rows next to a hold have no free parameter: B and R from rest are
+// 2u³ - u⁴, G and Y to rest 2u - 2u³ + u⁴ (in D's units, whatever T, D and
+// the margin), jerk ∫p'''² = 48; the holds are their values.
+TEST(PaperSynthesis, HoldNeighboursAreTheUniqueRestQuartics) {
+    Track t = word_track(3.5, "HBGHRYH", {40, 17, 29, 5, 61, 12, 8}, {1, 4, 0.5, 1, 7, 2e-3, 1});
+    for (double margin : {0.1, 7.0 / 19, 0.5}) {
+        SCOPED_TRACE(margin);
+        TrackCurve c = paper_curve(t, 120, {.margin = margin});
+        expect_track(t, 120, {.margin = margin});
+        const std::array<double, 5>* expected[] = {nullptr, &from_rest, &to_rest, nullptr, &from_rest, &to_rest, nullptr};
+        for (std::size_t k = 0; k < t.atoms.size(); ++k) {
+            if (!expected[k]) continue;
+            std::array<double, 5> a = normalized(c.pieces[k], t.atoms[k].displacement);
+            for (int i = 1; i <= 4; ++i) EXPECT_NEAR(a[i], (*expected[k])[i], 1e-12) << "atom " << k << " a" << i;
+            EXPECT_NEAR(jerk(a), 48, 1e-9) << "atom " << k;
+        }
+        expect_hold(c.pieces[0], 3.5);
+        expect_hold(c.pieces[3], 3.5 + 4 + 0.5);
+        expect_hold(c.pieces[6], 3.5 + 4 + 0.5 - 7 - 2e-3);
+        expect_hold_borders(t, c);
+    }
+    // Both sides of the inflection leave at twice their mean velocity: equal
+    // mean velocities make H B G H C¹ there, unequal ones do not.
+    Track even = word_track(0, "HBGH", {10, 20, 40, 10}, {1, 3, 6, 1});
+    TrackCurve e = paper_curve(even, 100);
+    double v = 3 / 0.2;
+    EXPECT_NEAR(e.pieces[1].derivative(1, e.pieces[1].duration), 2 * v, 1e-12 * v);
+    EXPECT_NEAR(e.pieces[2].derivative(1, 0), 2 * v, 1e-12 * v);
+}
+
+// A hold's borders are rest on both sides; the moving neighbours keep their
+// kineteme's signs at 100 interior points and meet their rows (expect_track).
+TEST(PaperSynthesis, HoldBordersAreRestOnBothSides) {
+    for (const char* word : {"BGHBG", "RYHRY", "YHB", "GHR", "BGHRYHBGRYH", "HRYBGH", "GRYHBGB"}) {
+        SCOPED_TRACE(word);
+        Track t = word_track(-12, word, {30, 7, 45, 120, 3}, {2, 0.25, 9, 1e-4, 3e3});
+        expect_track(t, 120);
+        TrackCurve c = paper_curve(t, 120);
+        expect_hold_borders(t, c);
+    }
+}
+
+// A lone hold, and holds first and last: a hold needs nothing at a track
+// end, its neighbour takes the rest end at their border and the paper's
+// imagined neighbour at the other.
+TEST(PaperSynthesis, HoldAloneFirstAndLast) {
+    for (double frames : {1.0, 240.0, 0.5}) {
+        Track lone = word_track(-2.25, "H", {frames}, {0});
+        std::vector<SynthesisNote> notes;
+        TrackCurve c = paper_curve(lone, 120, {}, &notes);
+        EXPECT_TRUE(notes.empty());
+        ASSERT_EQ(c.pieces.size(), 1u);
+        expect_hold(c.pieces[0], -2.25);
+        EXPECT_EQ(c.pieces[0].duration, frames / 120);
+        EXPECT_EQ(c.value(c.duration()), -2.25);
+    }
+    for (const char* word : {"HB", "HR", "GH", "YH", "HBG", "HRY", "BGH", "RYH", "HBGH", "HRYH", "YBGH", "HBGRY"}) {
+        SCOPED_TRACE(word);
+        Track t = word_track(1, word, {25, 14, 33}, {3, 1.5, 8});
+        expect_track(t, 120);
+        TrackCurve c = paper_curve(t, 120);
+        expect_hold_borders(t, c);
+        if (word[0] == 'H') expect_hold(c.pieces[0], 1);
+    }
+}
+
+// Random legal words over B G R Y H (holds after G or Y, before B or R),
+// durations of 1 to 200 frames and displacements of 1e-6 to 1e6: every
+// piece finite and meeting its row, holds exact, every hold border rest on
+// both sides, no note.
+std::vector<Atom> random_hold_word(std::mt19937& rng) {
+    const std::string successors[5] = {"G", "BRH", "Y", "RBH", "BR"};  // of B G R Y H
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    int k = std::uniform_int_distribution<int>(0, 4)(rng);
+    std::vector<Atom> atoms;
+    for (int i = std::uniform_int_distribution<int>(1, 12)(rng); i > 0; --i) {
+        char c = to_char(static_cast<Kineteme>(k));
+        bool whole = std::uniform_int_distribution<int>(0, 3)(rng) > 0;
+        double frames = whole ? double(std::uniform_int_distribution<int>(1, 200)(rng)) : uniform(0.25, 200);
+        atoms.push_back({static_cast<Kineteme>(k), frames, signed_size(c, std::pow(10.0, uniform(-6, 6)))});
+        const std::string& next = successors[k];
+        k = static_cast<int>(std::string("BGRYH").find(next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)]));
+    }
+    return atoms;
+}
+
+TEST(PaperSynthesis, RandomTracksWithHolds) {
+    std::mt19937 rng(20250301);
+    const double rates[] = {24, 30, 60, 120, 240, 29.97};
+    int holds = 0, hold_borders = 0;
+    for (int n = 0; n < 2000; ++n) {
+        std::vector<Atom> atoms = random_hold_word(rng);
+        Track t = track_of(std::uniform_real_distribution<double>(-1000, 1000)(rng), atoms);
+        double rate = rates[n % 6];
+        std::vector<SynthesisNote> notes;
+        TrackCurve c = paper_curve(t, rate, {}, &notes);
+        ASSERT_TRUE(notes.empty()) << "track " << n << ": " << notes[0].what;
+        ASSERT_EQ(c.pieces.size(), atoms.size());
+        SCOPED_TRACE("track " + std::to_string(n));
+        double value = t.initial;
+        for (std::size_t i = 0; i < atoms.size(); ++i) {
+            const Piece& p = c.pieces[i];
+            SCOPED_TRACE("atom " + std::to_string(i));
+            ASSERT_TRUE(std::isfinite(p.start) && std::isfinite(p.duration));
+            for (double ci : p.c) ASSERT_TRUE(std::isfinite(ci));
+            if (is_hold(atoms[i].kineteme)) {
+                expect_hold(p, value);
+                ++holds;
+            } else {
+                expect_atom(p, value, atoms[i].displacement, row_of(t, i));
+            }
+            hold_borders += i > 0 && (is_hold(atoms[i].kineteme) || is_hold(atoms[i - 1].kineteme));
+            value += atoms[i].displacement;
+        }
+        expect_hold_borders(t, c);
+        if (::testing::Test::HasFailure()) return;
+    }
+    EXPECT_GT(holds, 1000);  // the generator does make holds, and borders next to them
+    EXPECT_GT(hold_borders, 1000);
+}
+
+TEST(PaperSynthesis, HoldRejectsWhatBreaksTheContract) {
+    Track ok = word_track(0, "BGHB", {10}, {1});
+    EXPECT_NO_THROW(paper_curve(ok, 120));
+    auto bad = [&](auto change, const std::string& says) {
+        Track t = ok;
+        change(t);
+        try {
+            paper_curve(t, 120);
+            ADD_FAILURE() << "accepted: " << says;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    };
+    bad([](Track& t) { t.atoms[2].displacement = 1e-300; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](Track& t) { t.atoms[2].displacement = -1; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](Track& t) { t.atoms[2].displacement = NAN; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](Track& t) { t.atoms[2].frames = 0; }, "atom 2: frames must be finite and positive");
+    bad([](Track& t) { t.atoms[1] = {K('B'), 10, 1}; t.atoms[0] = {K('G'), 10, 1}; }, "atom 2: transition B->H");
+    bad([](Track& t) { t.atoms[3] = {K('G'), 10, 1}; }, "atom 3: transition H->G");
+    bad([](Track& t) { t.atoms[3] = {K('Y'), 10, -1}; }, "atom 3: transition H->Y");
+    bad([](Track& t) { t.atoms.insert(t.atoms.begin() + 3, {K('H'), 5, 0}); }, "atom 3: transition H->H");
+    Track r = word_track(0, "RHR", {10}, {1});  // R cannot stop
+    EXPECT_THROW(paper_curve(r, 120), std::invalid_argument);
+    Track moving = word_track(0, "YHB", {10}, {1});
+    moving.atoms[1].displacement = -0.0;  // exactly 0 too
+    EXPECT_NO_THROW(paper_curve(moving, 120));
 }
 
 }  // namespace

@@ -48,7 +48,15 @@ bool has_note(const std::vector<SynthesisNote>& notes, std::size_t atom, const s
 
 struct Outcome {
     int c1_relaxed = 0, c2_relaxed = 0, fallbacks = 0;
+    int hold_borders = 0;  // borders next to a hold (rest on both sides)
 };
+
+// The derivatives a border between two atoms sets to 0 on the moving side:
+// {1} at an extremum, {2} at an inflection, {1, 2} next to a hold (rest).
+std::vector<int> border_zeros(K from, K to) {
+    if (is_hold(from) || is_hold(to)) return {1, 2};
+    return {velocity_sign(from) != velocity_sign(to) ? 1 : 2};
+}
 
 // Everything smooth_curve promises about `curve`, with `notes` its notes.
 Outcome expect_valid(const checked::Track& track, double r, const SmoothOptions& options, const TrackCurve& curve,
@@ -64,7 +72,11 @@ Outcome expect_valid(const checked::Track& track, double r, const SmoothOptions&
         bool trouble = n.what.find("rounding trouble") != std::string::npos || n.what.find("no solution") != std::string::npos;
         outcome.c1_relaxed += c1, outcome.c2_relaxed += c2, outcome.fallbacks += trouble || (!c1 && !c2);
         EXPECT_LT(n.atom, atoms.size()) << context;
-        if ((c1 || c2) && n.atom > 0 && n.atom < atoms.size()) {
+        if (n.atom >= atoms.size()) continue;
+        // Nothing is ever given up at a hold or at its borders: both sides are at rest.
+        EXPECT_FALSE(is_hold(atoms[n.atom].kineteme)) << context << ": " << n.what;
+        EXPECT_FALSE((c1 || c2) && n.atom > 0 && is_hold(atoms[n.atom - 1].kineteme)) << context << ": " << n.what;
+        if ((c1 || c2) && n.atom > 0) {
             bool extremum = velocity_sign(atoms[n.atom - 1].kineteme) != velocity_sign(atoms[n.atom].kineteme);
             EXPECT_EQ(c2, extremum) << context << ": " << n.what;
             EXPECT_GE(options.continuity, c2 ? 2 : 1) << context << ": " << n.what;
@@ -79,18 +91,29 @@ Outcome expect_valid(const checked::Track& track, double r, const SmoothOptions&
         EXPECT_EQ(p.duration, T) << at;
         EXPECT_DOUBLE_EQ(p.start, frames_before / r) << at;
         frames_before += atoms[k].frames;
+        if (is_hold(atoms[k].kineteme)) {  // the value, exactly, and nothing else
+            EXPECT_EQ(p.c[0], start_value) << at;
+            for (int i = 1; i <= 4; ++i) EXPECT_EQ(p.c[i], 0) << at << " c" << i;
+            if (k + 1 < atoms.size()) {
+                EXPECT_EQ(curve.pieces[k + 1].value(0), start_value) << at;
+            }
+            outcome.hold_borders += (k > 0) + (k + 1 < atoms.size());
+            continue;
+        }
         double value_tol = 1e-9 * std::abs(D) + 8 * eps * (std::abs(start_value) + std::abs(D));
         EXPECT_NEAR(p.value(0), start_value, value_tol) << at;
         EXPECT_NEAR(p.value(T), start_value + D, value_tol) << at;
         double v = std::abs(D) / T, a = v / T;
-        // border zeros
+        // border zeros (both derivatives next to a hold: 1e-9 of D/T and D/T²)
         if (k > 0) {
-            bool extremum = velocity_sign(atoms[k - 1].kineteme) != velocity_sign(atoms[k].kineteme);
-            EXPECT_LE(std::abs(p.derivative(extremum ? 1 : 2, 0)), 1e-9 * (extremum ? v : a)) << at << " start";
+            for (int order : border_zeros(atoms[k - 1].kineteme, atoms[k].kineteme)) {
+                EXPECT_LE(std::abs(p.derivative(order, 0)), 1e-9 * (order == 1 ? v : a)) << at << " start x^(" << order << ")";
+            }
         }
         if (k + 1 < atoms.size()) {
-            bool extremum = velocity_sign(atoms[k].kineteme) != velocity_sign(atoms[k + 1].kineteme);
-            EXPECT_LE(std::abs(p.derivative(extremum ? 1 : 2, T)), 1e-9 * (extremum ? v : a)) << at << " end";
+            for (int order : border_zeros(atoms[k].kineteme, atoms[k + 1].kineteme)) {
+                EXPECT_LE(std::abs(p.derivative(order, T)), 1e-9 * (order == 1 ? v : a)) << at << " end x^(" << order << ")";
+            }
         }
         // the paper's imagined neighbours at the track's ends
         bool speeding = velocity_sign(atoms[k].kineteme) * acceleration_sign(atoms[k].kineteme) > 0;
@@ -108,8 +131,8 @@ Outcome expect_valid(const checked::Track& track, double r, const SmoothOptions&
             wrong += !(vs * p.derivative(1, tau) > 0) + !(as * p.derivative(2, tau) > 0);
         }
         EXPECT_EQ(wrong, 0) << at;
-        // continuity with the next atom
-        if (k + 1 < atoms.size()) {
+        // continuity with the next atom (next to a hold: C², checked above)
+        if (k + 1 < atoms.size() && !is_hold(atoms[k + 1].kineteme)) {
             const Piece& q = curve.pieces[k + 1];
             double D1 = atoms[k + 1].displacement, T1 = atoms[k + 1].frames / r;
             double v1 = std::abs(D1) / T1, a1 = v1 / T1;
@@ -630,6 +653,322 @@ TEST(SmoothSynthesis, TotalJerkOfKnownPolynomials) {
     p.c = {0, 0, 0, 0, 1};  // x''' = 24 τ: 576 / 3
     curve.pieces.push_back(p);
     EXPECT_DOUBLE_EQ(total_jerk(curve), 72 + 192);
+}
+
+// ---- holds (H: the value held, velocity and acceleration 0) ----------------
+
+const K H = K::H;
+
+double signed_size(K k, double size) { return is_hold(k) ? 0 : velocity_sign(k) * size; }
+
+checked::Track word_track(double initial, const std::string& word, const std::vector<double>& frames,
+                          const std::vector<double>& sizes) {
+    std::vector<Spec> specs;
+    for (std::size_t i = 0; i < word.size(); ++i) {
+        K k = *kineteme_from_char(word[i]);
+        specs.push_back({k, frames[i % frames.size()], signed_size(k, sizes[i % sizes.size()])});
+    }
+    return track_of(initial, specs);
+}
+
+// The normalized coefficients of piece k: x = s + D q(τ/T).
+Shape normalized(const TrackCurve& curve, const checked::Track& track, std::size_t k) {
+    const Piece& p = curve.pieces[k];
+    Shape a{};
+    for (int i = 1; i <= 4; ++i) a[i] = p.c[i] * std::pow(p.duration, i) / track.atoms[k].displacement;
+    return a;
+}
+
+// From rest to an inflection the quartic is unique, 2u³ - u⁴; from an
+// inflection to rest, 2u - 2u³ + u⁴ (R and Y alike, D < 0).
+constexpr Shape from_rest{0, 0, 0, 2, -1}, to_rest{0, 2, 0, -2, 1};
+
+void expect_shape(const Shape& a, const Shape& expected, double tolerance, const std::string& context) {
+    for (int i = 1; i <= 4; ++i) EXPECT_NEAR(a[i], expected[i], tolerance) << context << " a" << i;
+}
+
+// The atoms next to a hold with an inflection at their other end have
+// nothing free: the unique rest quartics, in every option. Across their
+// inflection both leave at twice their mean velocity, so H B G H is C¹ there
+// when D/T agree and gives the C¹ coupling up (noted on G, not at a hold
+// border) when they do not.
+TEST(SmoothSynthesis, HoldNeighboursAreTheUniqueRestQuartics) {
+    for (int continuity = 0; continuity <= 2; ++continuity)
+        for (bool free_ends : {false, true}) {
+            SmoothOptions options;
+            options.continuity = continuity, options.free_ends = free_ends;
+            std::string name = "continuity " + std::to_string(continuity) + (free_ends ? ", free ends" : "");
+            checked::Track even = word_track(2, "HBGHRYH", {30, 20, 40, 9, 10, 30, 12}, {1, 3, 6, 1, 2, 6, 1});
+            std::vector<SynthesisNote> notes;
+            TrackCurve curve = smooth_curve(even, rate, options, &notes);
+            Outcome o = expect_valid(even, rate, options, curve, notes, name);
+            EXPECT_TRUE(notes.empty()) << name << ": " << notes.front().what;
+            EXPECT_EQ(o.hold_borders, 4);  // H|B, G|H, H|R, Y|H
+            const Shape* expected[] = {nullptr, &from_rest, &to_rest, nullptr, &from_rest, &to_rest, nullptr};
+            for (std::size_t k = 0; k < even.atoms.size(); ++k)
+                if (expected[k]) expect_shape(normalized(curve, even, k), *expected[k], 1e-12, name + " atom " + std::to_string(k));
+            double v = 3 / (20 / rate);
+            EXPECT_NEAR(curve.pieces[1].derivative(1, curve.pieces[1].duration), 2 * v, 1e-12 * v) << name;
+            EXPECT_NEAR(curve.pieces[2].derivative(1, 0), 2 * v, 1e-12 * v) << name;
+
+            checked::Track uneven = word_track(2, "HBGH", {30, 20, 20, 9}, {1, 3, 6, 1});
+            notes.clear();
+            curve = smooth_curve(uneven, rate, options, &notes);
+            o = expect_valid(uneven, rate, options, curve, notes, name + " uneven");
+            EXPECT_EQ(o.c1_relaxed, continuity >= 1 ? 1 : 0) << name;
+            EXPECT_EQ(notes.size(), continuity >= 1 ? 1u : 0u) << name;
+            if (continuity >= 1) {
+                EXPECT_TRUE(has_note(notes, 2, "(C1 relaxed)")) << name;
+            }
+            expect_shape(normalized(curve, uneven, 1), from_rest, 1e-12, name + " uneven B");
+            expect_shape(normalized(curve, uneven, 2), to_rest, 1e-12, name + " uneven G");
+        }
+}
+
+// Next to a hold with a free track end at the other side, one parameter is
+// left: q = a₃u³ + a₄u⁴, a₃ + a₄ = 1, jerk 84a₃² - 240a₃ + 192, least at
+// a₃ = 10/7 (inside the signs: q'/u² = 3a₃ + 4a₄u ≥ 18/7, q''/u ≥ 24/7).
+// With the paper's ends it is the rest-inflection quartic again.
+TEST(SmoothSynthesis, HoldNextToAFreeEndIsTheMinimumJerkQuartic) {
+    SmoothOptions free;
+    free.free_ends = true;
+    const Shape optimum{0, 0, 0, 10.0 / 7, -3.0 / 7};
+    for (const char* word : {"HB", "HR", "GH", "YH"}) {
+        checked::Track track = word_track(-4, word, {50, 36}, {7.5});
+        bool hold_first = word[0] == 'H';
+        std::size_t k = hold_first ? 1 : 0;
+        TrackCurve curve;
+        Outcome o = synthesize_and_check(track, free, std::string(word) + " free", &curve);
+        EXPECT_EQ(o.c1_relaxed + o.c2_relaxed + o.fallbacks, 0) << word;
+        // the tie-break (1e-8 of the acceleration energy) moves it by less than 1e-6
+        expect_shape(normalized(curve, track, k), hold_first ? optimum : reflect(optimum), 1e-6, std::string(word) + " free");
+        o = synthesize_and_check(track, {}, word, &curve);
+        EXPECT_EQ(o.c1_relaxed + o.c2_relaxed + o.fallbacks, 0) << word;
+        expect_shape(normalized(curve, track, k), hold_first ? from_rest : to_rest, 1e-12, word);
+    }
+}
+
+// A hold splits the track: what comes after it is solved as if the track
+// started there with that hold (and what comes before, as if it ended with
+// it), to the last bits.
+TEST(SmoothSynthesis, HoldSplitsTheTrackIntoIndependentBlocks) {
+    const std::string word = "BGRYBGHBGRYRY";
+    const std::vector<double> frames{30, 17, 44, 12, 25, 31, 40, 22, 19, 60, 8, 33, 27};
+    const std::vector<double> sizes{5, 12.5, 3, 0.5, 2, 9, 1, 4, 1.5, 30, 0.25, 2, 7};
+    checked::Track whole = word_track(-1.5, word, frames, sizes);
+    const std::size_t hold = word.find('H');
+    double value = whole.initial;
+    for (std::size_t k = 0; k < hold; ++k) value += whole.atoms[k].displacement;
+    checked::Track before = whole, after = whole;
+    before.atoms.assign(whole.atoms.begin(), whole.atoms.begin() + static_cast<std::ptrdiff_t>(hold) + 1);
+    after.atoms.assign(whole.atoms.begin() + static_cast<std::ptrdiff_t>(hold), whole.atoms.end());
+    after.initial = value;
+    for (bool free_ends : {false, true}) {
+        SmoothOptions options;
+        options.free_ends = free_ends;
+        std::vector<SynthesisNote> n_whole, n_before, n_after;
+        TrackCurve c_whole = smooth_curve(whole, rate, options, &n_whole);
+        TrackCurve c_before = smooth_curve(before, rate, options, &n_before);
+        TrackCurve c_after = smooth_curve(after, rate, options, &n_after);
+        expect_valid(whole, rate, options, c_whole, n_whole, "whole");
+        EXPECT_EQ(n_whole.size(), n_before.size() + n_after.size());
+        for (std::size_t k = 0; k < whole.atoms.size(); ++k) {
+            const Piece& p = c_whole.pieces[k];
+            const Piece& q = k <= hold ? c_before.pieces[k] : c_after.pieces[k - hold];
+            for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(p.c[i], q.c[i]) << "atom " << k << " c" << i;
+        }
+        for (const SynthesisNote& n : n_after) EXPECT_TRUE(has_note(n_whole, n.atom + hold, n.what)) << n.what;
+        for (const SynthesisNote& n : n_before) EXPECT_TRUE(has_note(n_whole, n.atom, n.what)) << n.what;
+    }
+}
+
+// A lone hold, and holds first and last, in every option: a hold needs
+// nothing at a track end; no note anywhere.
+TEST(SmoothSynthesis, HoldAloneFirstAndLast) {
+    for (int continuity = 0; continuity <= 2; ++continuity)
+        for (bool free_ends : {false, true}) {
+            SmoothOptions options;
+            options.continuity = continuity, options.free_ends = free_ends;
+            std::string name = "continuity " + std::to_string(continuity) + (free_ends ? ", free ends" : "");
+            for (double frames : {1.0, 240.0, 0.25}) {
+                std::vector<SynthesisNote> notes;
+                TrackCurve curve = smooth_curve(word_track(7.75, "H", {frames}, {0}), rate, options, &notes);
+                EXPECT_TRUE(notes.empty()) << name;
+                ASSERT_EQ(curve.pieces.size(), 1u);
+                EXPECT_EQ(curve.pieces[0].duration, frames / rate);
+                EXPECT_EQ(curve.pieces[0].c, (Shape{7.75, 0, 0, 0, 0})) << name;
+            }
+            for (const char* word : {"HB", "HR", "GH", "YH", "HBG", "HRY", "BGH", "RYH", "HBGH", "HRYH", "YBGH",
+                                     "HBGRY", "HRYBGRYH", "GHRYH"}) {
+                checked::Track track = word_track(1, word, {25, 14, 33, 40}, {3, 1.5, 8});
+                std::vector<SynthesisNote> notes;
+                TrackCurve curve = smooth_curve(track, rate, options, &notes);
+                Outcome o = expect_valid(track, rate, options, curve, notes, std::string(word) + ", " + name);
+                EXPECT_EQ(o.fallbacks, 0) << word << ", " << name;
+                EXPECT_GT(o.hold_borders, 0) << word;
+            }
+        }
+}
+
+// Random legal words over B G R Y H (holds after G or Y, before B or R),
+// 1 to 200 frames an atom (whole or not), displacements from 1e-3 to 1e3,
+// at the default options, C¹ only and free ends: finite, exact at every
+// border, signed inside, rest on both sides of every hold border, C¹ / C²
+// at every other border unless a note gives it up, no note at or after a
+// hold's border, no fallback.
+std::vector<Spec> random_hold_word(std::mt19937& rng) {
+    const std::string successors[5] = {"G", "BRH", "Y", "RBH", "BR"};  // of B G R Y H
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    int k = std::uniform_int_distribution<int>(0, 4)(rng);
+    std::vector<Spec> specs;
+    for (int i = std::uniform_int_distribution<int>(1, 14)(rng); i > 0; --i) {
+        bool whole = std::uniform_int_distribution<int>(0, 3)(rng) > 0;
+        double frames = whole ? double(std::uniform_int_distribution<int>(1, 200)(rng)) : uniform(0.25, 200);
+        specs.push_back({static_cast<K>(k), frames, signed_size(static_cast<K>(k), std::pow(10.0, uniform(-3, 3)))});
+        const std::string& next = successors[k];
+        k = static_cast<int>(std::string("BGRYH").find(next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)]));
+    }
+    return specs;
+}
+
+TEST(SmoothSynthesis, RandomTracksWithHolds) {
+    std::mt19937 rng(20250302);
+    int hold_borders = 0, relaxed = 0, borders = 0;
+    for (int n = 0; n < 2000; ++n) {
+        checked::Track track = track_of(std::uniform_real_distribution<double>(-100, 100)(rng), random_hold_word(rng));
+        std::string name = "random hold track " + std::to_string(n);
+        for (int setting = 0; setting < 3; ++setting) {
+            SmoothOptions options;
+            if (setting == 1) options.continuity = 1;
+            if (setting == 2) options.free_ends = true;
+            std::vector<SynthesisNote> notes;
+            TrackCurve curve = smooth_curve(track, rate, options, &notes);
+            Outcome o = expect_valid(track, rate, options, curve, notes, name + " setting " + std::to_string(setting));
+            EXPECT_EQ(o.fallbacks, 0) << name;
+            if (setting == 0) {
+                hold_borders += o.hold_borders, relaxed += o.c1_relaxed + o.c2_relaxed;
+                borders += static_cast<int>(track.atoms.size()) - 1;
+            }
+        }
+        if (::testing::Test::HasFailure()) break;
+    }
+    EXPECT_GT(hold_borders, 2000);  // the generator makes holds and borders next to them
+    EXPECT_LT(relaxed, borders - hold_borders);
+}
+
+// Wide ranges with holds: durations from 1e-4 to 1e4 frames, displacements
+// from 1e-6 to 1e6, up to 60 atoms. Nothing breaks, nothing is NaN, every
+// hold border is rest on both sides.
+TEST(SmoothSynthesis, HoldTracksOverWideRanges) {
+    std::mt19937 rng(100);
+    std::uniform_real_distribution<double> exponent(-1, 1);
+    const std::string successors[5] = {"G", "BRH", "Y", "RBH", "BR"};  // of B G R Y H
+    for (int trial = 0; trial < 300; ++trial) {
+        int n = std::uniform_int_distribution<int>(1, 60)(rng);
+        int k = std::uniform_int_distribution<int>(0, 4)(rng);
+        std::vector<Spec> specs;
+        for (int i = 0; i < n; ++i) {
+            specs.push_back({static_cast<K>(k), std::pow(10.0, 4 * exponent(rng)),
+                             signed_size(static_cast<K>(k), std::pow(10.0, 6 * exponent(rng)))});
+            const std::string& next = successors[k];
+            k = static_cast<int>(std::string("BGRYH").find(next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)]));
+        }
+        SmoothOptions options;
+        options.free_ends = trial % 2 == 1;
+        Outcome o = synthesize_and_check(track_of(1e3 * exponent(rng), specs), options, "wide hold track " + std::to_string(trial));
+        EXPECT_EQ(o.fallbacks, 0) << trial;
+        if (::testing::Test::HasFailure()) break;
+    }
+}
+
+// With the largest margin and the coarsest control polygon every atom
+// alone next to a hold is still feasible (the rest quartics' divided
+// velocity is ≥ 2 and acceleration 12; u³'s 3 and 6), so no note at all.
+TEST(SmoothSynthesis, HoldNeighboursFeasibleAtTheLargestMargin) {
+    std::mt19937 rng(7);
+    SmoothOptions options;
+    options.continuity = 0;
+    options.margin = 0.5;
+    options.sign_points = 4;
+    for (int n = 0; n < 300; ++n) {
+        checked::Track track = track_of(0, random_hold_word(rng));
+        for (bool free_ends : {false, true}) {
+            options.free_ends = free_ends;
+            std::vector<SynthesisNote> notes;
+            TrackCurve curve = smooth_curve(track, rate, options, &notes);
+            EXPECT_TRUE(notes.empty()) << notes.front().what;
+            expect_valid(track, rate, options, curve, notes, "margin 0.5, hold track " + std::to_string(n));
+            if (::testing::Test::HasFailure()) return;
+        }
+    }
+}
+
+// The fixed quartics for ends at rest: q(0) = 0, q(1) = 1, q' and q'' zero at
+// the rest end, and the divided quantities (q' by u² or (1-u)² there, q'' by
+// u or 1-u) at least 0.5; a hold has none, and a rest end where the kind
+// cannot have one is refused.
+TEST(SmoothSynthesis, HoldFallbackShapesMeetTheirConditions) {
+    for (K k : {B, G, R, Y}) {
+        bool speeding = speeds_up(k);
+        for (AtomEnd other : {AtomEnd::free, AtomEnd::inflection}) {
+            AtomEnd s = speeding ? AtomEnd::rest : other, e = speeding ? other : AtomEnd::rest;
+            Shape a = fallback_shape(k, s, e);
+            Piece p;
+            p.duration = 1;
+            p.c = a;
+            std::string name = std::string(1, to_char(k)) + " " + std::to_string(static_cast<int>(s)) + "-" +
+                               std::to_string(static_cast<int>(e));
+            EXPECT_NEAR(p.value(0), 0, 1e-15) << name;
+            EXPECT_NEAR(p.value(1), 1, 1e-15) << name;
+            double rest_u = speeding ? 0 : 1, other_u = 1 - rest_u;
+            EXPECT_NEAR(p.derivative(1, rest_u), 0, 1e-15) << name;
+            EXPECT_NEAR(p.derivative(2, rest_u), 0, 1e-15) << name;
+            if (other == AtomEnd::inflection) {
+                EXPECT_NEAR(p.derivative(2, other_u), 0, 1e-15) << name;
+            }
+            double sigma = speeding ? 1 : -1;
+            for (int i = 1; i <= 100; ++i) {
+                double u = i / 101.0, w = speeding ? u : 1 - u;  // w: the distance to the rest end
+                double qv = p.derivative(1, u) / (w * w), qa = sigma * p.derivative(2, u) / w;
+                if (other == AtomEnd::inflection) qa /= 1 - w;
+                EXPECT_GE(qv, 0.5 - 1e-12) << name << " u " << u;
+                EXPECT_GE(qa, 0.5 - 1e-12) << name << " u " << u;
+            }
+        }
+        if (speeding) {
+            EXPECT_THROW(fallback_shape(k, AtomEnd::inflection, AtomEnd::rest), std::invalid_argument);
+        } else {
+            EXPECT_THROW(fallback_shape(k, AtomEnd::rest, AtomEnd::inflection), std::invalid_argument);
+        }
+    }
+    EXPECT_THROW(fallback_shape(H, AtomEnd::rest, AtomEnd::rest), std::invalid_argument);
+}
+
+TEST(SmoothSynthesis, HoldRejectsWhatTheContractExcludes) {
+    checked::Track ok = word_track(0, "BGHB", {10}, {1});
+    EXPECT_NO_THROW(smooth_curve(ok, rate));
+    auto bad = [&](auto change, const std::string& says) {
+        checked::Track t = ok;
+        change(t);
+        try {
+            smooth_curve(t, rate);
+            ADD_FAILURE() << "accepted: " << says;
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    };
+    bad([](checked::Track& t) { t.atoms[2].displacement = 1e-300; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](checked::Track& t) { t.atoms[2].displacement = -1; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](checked::Track& t) { t.atoms[2].displacement = NAN; }, "atom 2: a hold's displacement must be exactly 0");
+    bad([](checked::Track& t) { t.atoms[2].frames = 0; }, "atom 2: frames must be finite and positive");
+    bad([](checked::Track& t) { t.atoms[1] = {B, 10, 1}; t.atoms[0] = {G, 10, 1}; }, "atom 2: transition B->H");
+    bad([](checked::Track& t) { t.atoms[3] = {G, 10, 1}; }, "atom 3: transition H->G");
+    bad([](checked::Track& t) { t.atoms[3] = {Y, 10, -1}; }, "atom 3: transition H->Y");
+    bad([](checked::Track& t) { t.atoms.insert(t.atoms.begin() + 3, {H, 5, 0}); }, "atom 3: transition H->H");
+    EXPECT_THROW(smooth_curve(word_track(0, "RHR", {10}, {1}), rate), std::invalid_argument);  // R cannot stop
+    checked::Track signed_zero = word_track(0, "YHB", {10}, {1});
+    signed_zero.atoms[1].displacement = -0.0;  // exactly 0 too
+    EXPECT_NO_THROW(smooth_curve(signed_zero, rate));
 }
 
 }  // namespace
