@@ -17,10 +17,13 @@ double script_rate(double rate) { return std::stod(fmt::format("{:.6g}", rate));
 std::string describe(const AnalyzeOptions& o) {
     std::string artifact = o.segments.unit == SegmentOptions::Unit::frames ? fmt::format("{:g}f", o.segments.artifact)
                                                                            : fmt::format("{:g}ms", o.segments.artifact);
+    std::string holds = o.holds.speed > 0 ? fmt::format("; holds: speed < {:g} deg/s or {:g} of height/s for >= {}",
+                                                        o.holds.speed, o.holds.speed * o.holds.height_per_degree, artifact)
+                                          : "";
     return fmt::format("lowpass {:g} Hz (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
-                       "of peak speed; constant when range <= {:g} deg or {:g} of height; {} decimals",
+                       "of peak speed{}; constant when range <= {:g} deg or {:g} of height; {} decimals",
                        o.lowpass.cutoff_hz, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
-                       o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
+                       holds, o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
 }
 
 }  // namespace
@@ -50,14 +53,21 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
         std::vector<double> filtered = lowpass(curve.values, rate, options.lowpass);
         double tolerance = curve.dof.kind == checked::ChannelKind::rotation ? options.track.rotation_tolerance
                                                                              : options.track.translation_tolerance * height;
+        bool rotation = curve.dof.kind == checked::ChannelKind::rotation;
+        segment_options.hold_speed = options.holds.speed * (rotation ? 1 : options.holds.height_per_degree * height);
         std::vector<Segment> segments;
         auto [low, high] = std::minmax_element(filtered.begin(), filtered.end());
         if (filtered.size() >= 2 && *high - *low > tolerance) segments = segment(filtered, rate, segment_options);
+        if (segments.size() == 1 && segments[0].kineteme == Kineteme::H) segments.clear();  // at rest throughout
         if (segments.empty()) {
             action.tracks.push_back(constant_track(curve.dof, filtered, options.track.decimals));
         } else {
             action.tracks.push_back(quantitative_track(curve.dof, filtered, segments, options.track.decimals));
             result.counts.atoms += segments.size();
+            std::size_t holds = static_cast<std::size_t>(
+                std::count_if(segments.begin(), segments.end(), [](const Segment& s) { return s.kineteme == Kineteme::H; }));
+            result.counts.holds += holds;
+            if (holds > 0) script.version = 2;
         }
         result.counts.samples += curve.values.size();
         ++result.counts.dofs;

@@ -22,10 +22,26 @@
 
 namespace hal::analyzer {
 
+// Holds (notation 2, docs/analyzer.md "Holds"): a DOF whose filtered speed
+// stays below a threshold for at least the minimum atom duration
+// (SegmentOptions::artifact) is at rest there, an H atom (segments.hpp).
+struct HoldOptions {
+    double speed = 0;                // degrees per second, for rotations; 0: no holds
+    double height_per_degree = 0.005;  // translations: speed × this × the skeleton's height per second
+                                       // (the constant-track tolerances' ratio: 0.0025 of the height to 0.5°)
+};
+
+// The hold speed `hal analyze` uses by default (docs/analyzer.md, "Holds":
+// measured on the corpus). The library's AnalyzeOptions has holds off, so
+// that the measures, the round trip and the compression benchmark that rest
+// on it keep their notation-1 scripts and published figures.
+inline constexpr double default_hold_speed = 1;
+
 struct AnalyzeOptions {
     LowpassOptions lowpass;      // cutoff 4 Hz by default (docs/analyzer.md)
-    SegmentOptions segments;     // artifact rules (docs/analyzer.md)
+    SegmentOptions segments;     // artifact rules (docs/analyzer.md); hold_speed is set per DOF from `holds`
     TrackOptions track;          // constant-track tolerances, value precision
+    HoldOptions holds;           // off by default
 };
 
 // What the script says about where it came from.
@@ -37,7 +53,8 @@ struct ScriptOrigin {
 
 struct AnalysisCounts {
     std::size_t dofs = 0;       // tracks written
-    std::size_t atoms = 0;      // over all quantitative tracks
+    std::size_t atoms = 0;      // over all quantitative tracks, holds included
+    std::size_t holds = 0;      // H atoms among them
     std::size_t samples = 0;    // frames × DOFs analysed
 };
 
@@ -49,7 +66,8 @@ struct Analysis {
 // Analyses `dofs` of `motion` (all of them when empty). Contract: the clip
 // has at least 2 frames and a positive rate; dofs come from all_dofs or
 // select_dofs of this skeleton. Deterministic: the same input gives the same
-// script.
+// script. A script with a hold is notation 2 (version 2), else version 1; a
+// DOF that is one hold from start to end is a constant track at its value.
 Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const AnalyzeOptions& options,
                  const ScriptOrigin& origin);
 

@@ -42,6 +42,8 @@ struct Events {
     int velocity = +1, acceleration = +1;  // the signs at frame 0
     std::vector<Event> list;               // in time order
     std::vector<Gap> gaps;                 // list.size() + 1: before each event, and after the last
+    bool rest_start = false;               // the curve starts where a hold ends
+    bool rest_end = false;                 // the curve ends where a hold begins
 };
 
 // The frames of gap g: from its left event's frame to its right event's (an
@@ -66,31 +68,45 @@ void measure_gaps(Events& e, std::span<const double> x) {
 
 // The raw events of a curve, in one pass. A zero difference takes the sign
 // before it, or at the start the first nonzero sign after it (+1 when all
-// are zero).
-Events raw_events(std::span<const double> x) {
+// are zero). `before` and `after`, when given, are the differences of the
+// hold intervals next to the curve's ends (the curve is a stretch between
+// holds): they give its end frames an acceleration too, c[0] = d[0] - before
+// and c[n-1] = after - d[n-2], and the events between them and their
+// neighbours.
+Events raw_events(std::span<const double> x, std::optional<double> before = std::nullopt,
+                  std::optional<double> after = std::nullopt) {
     const std::size_t n = x.size();
     auto d = [&](std::size_t k) { return x[k + 1] - x[k]; };
-    auto c = [&](std::size_t k) { return d(k) - d(k - 1); };  // k in [1, n-2]
+    auto c = [&](std::size_t k) {  // k in [first_c, last_c]
+        if (k == 0) return d(0) - *before;
+        if (k == n - 1) return *after - d(n - 2);
+        return d(k) - d(k - 1);
+    };
+    const std::size_t first_c = before ? 0 : 1, last_c = after ? n - 1 : n - 2;
     auto sign = [](double v) { return v > 0 ? +1 : -1; };
     Events e;
+    e.rest_start = before.has_value();
+    e.rest_end = after.has_value();
     for (std::size_t k = 0; k + 1 < n; ++k)
         if (d(k) != 0) {
             e.velocity = sign(d(k));
             break;
         }
-    for (std::size_t k = 1; k + 1 < n; ++k)
+    for (std::size_t k = first_c; k <= last_c; ++k)
         if (c(k) != 0) {
             e.acceleration = sign(c(k));
             break;
         }
     int velocity = e.velocity, acceleration = e.acceleration;  // carried signs of d(k-1), c(k)
-    double c_k = n >= 3 ? c(1) : 0;
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-        double d_k = d(k);
-        int v = d_k != 0 ? sign(d_k) : velocity;
-        if (v != velocity) e.list.push_back({Kind::velocity, k, static_cast<double>(k)});
-        velocity = v;
-        if (k + 2 < n) {
+    double c_k = first_c <= last_c ? c(first_c) : 0;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+        if (k > 0) {
+            double d_k = d(k);
+            int v = d_k != 0 ? sign(d_k) : velocity;
+            if (v != velocity) e.list.push_back({Kind::velocity, k, static_cast<double>(k)});
+            velocity = v;
+        }
+        if (k >= first_c && k + 1 <= last_c) {
             double c_next = c(k + 1);
             int a = c_next != 0 ? sign(c_next) : acceleration;
             if (a != acceleration) {
@@ -115,6 +131,8 @@ struct Run {
     std::optional<std::size_t> second;
     bool at_start = false;  // a run from frame 0 to event `first`
     bool at_end = false;    // a run from event `first` to the last frame
+    bool rest = false;      // at_start or at_end, where a hold is: a velocity run, cancelled with the
+                            // acceleration events between it and the hold (cancel_head, cancel_tail)
     double swing = 0;       // velocity run: the range of x over it; acceleration run: the range of d
     Kind kind = Kind::velocity;
 };
@@ -134,6 +152,7 @@ void for_each_run(const Events& e, std::span<const double> x, Visit visit) {
         r.length = position_at(to, false) - r.begin;
         r.at_start = !from;
         r.at_end = !to;
+        r.rest = (r.at_start && e.rest_start) || (r.at_end && e.rest_end);
         r.first = from ? *from : *to;
         if (from && to) r.second = *to;
         r.swing = swing;
@@ -151,15 +170,17 @@ void for_each_run(const Events& e, std::span<const double> x, Visit visit) {
     }
     if (previous) add(Kind::velocity, previous, std::nullopt, covered.width());
 
-    // acceleration runs: one gap between two acceleration events, or an end and one
+    // acceleration runs: one gap between two acceleration events, or an end and
+    // one (none at an end next to a hold: segments.hpp, "Holds")
     std::optional<std::size_t> previous_a;
     for (std::size_t i = 0; i < count; ++i) {
         if (e.list[i].kind != Kind::acceleration) continue;
-        if (!previous_a && i == 0) add(Kind::acceleration, std::nullopt, i, e.gaps[0].d.width());
+        if (!previous_a && i == 0 && !e.rest_start) add(Kind::acceleration, std::nullopt, i, e.gaps[0].d.width());
         if (previous_a && *previous_a + 1 == i) add(Kind::acceleration, previous_a, i, e.gaps[i].d.width());
         previous_a = i;
     }
-    if (previous_a && *previous_a + 1 == count) add(Kind::acceleration, previous_a, std::nullopt, e.gaps[count].d.width());
+    if (previous_a && *previous_a + 1 == count && !e.rest_end)
+        add(Kind::acceleration, previous_a, std::nullopt, e.gaps[count].d.width());
 }
 
 // The cancellable run of least `key`, the earliest among equals.
@@ -196,7 +217,38 @@ void cancel(Events& e, std::size_t first, std::optional<std::size_t> second, boo
     remove(first);
 }
 
-void cancel(Events& e, const Run& r) { cancel(e, r.first, r.second, r.at_start); }
+// Merges gaps from..to (inclusive) into gap `from`, removing the events
+// from..to-1 between them.
+void remove_events(Events& e, std::size_t from, std::size_t to) {
+    for (std::size_t g = from + 1; g <= to; ++g) {
+        e.gaps[from].x.add(e.gaps[g].x);
+        e.gaps[from].d.add(e.gaps[g].d);
+    }
+    e.gaps.erase(e.gaps.begin() + static_cast<std::ptrdiff_t>(from + 1), e.gaps.begin() + static_cast<std::ptrdiff_t>(to + 1));
+    e.list.erase(e.list.begin() + static_cast<std::ptrdiff_t>(from), e.list.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
+// The first velocity run of a stretch after a hold, ending at velocity event
+// v, cancelled with the acceleration events before it: the frames before v
+// take the state after it, which speeds up (at a velocity event the
+// acceleration has the new velocity's sign), so the hold is still followed
+// by B or R, and every later state is as it was.
+void cancel_head(Events& e, std::size_t v) {
+    for (std::size_t i = 0; i <= v; ++i) (e.list[i].kind == Kind::velocity ? e.velocity : e.acceleration) *= -1;
+    remove_events(e, 0, v + 1);
+}
+
+// The last velocity run of a stretch before a hold, from velocity event v,
+// cancelled with the acceleration events after it: the state before v,
+// which slows down (the velocity reaches 0 decelerating), lasts into the
+// hold, so it is still preceded by G or Y.
+void cancel_tail(Events& e, std::size_t v) { remove_events(e, v, e.list.size()); }
+
+void cancel(Events& e, const Run& r) {
+    if (r.rest && r.at_start) cancel_head(e, r.first);
+    else if (r.rest) cancel_tail(e, r.first);
+    else cancel(e, r.first, r.second, r.at_start);
+}
 
 // Frames for the events: velocity events on theirs, acceleration events on
 // the nearer free frame of their interval. Returns false when some event
@@ -253,8 +305,9 @@ bool repair(Events& e, const Placed& p, std::size_t s, std::span<const double> x
     if (count == 1) return false;
     auto length = [&](std::size_t seg) { return static_cast<double>(p.segments[seg].end - p.segments[seg].begin); };
     // bounds: left event s-1 (when s > 0), right event s (when s + 1 < count)
-    auto left_a = [&](std::size_t seg) { return seg == 0 || is_acceleration(e, seg - 1); };
-    auto right_a = [&](std::size_t seg) { return seg + 1 == count || is_acceleration(e, seg); };
+    // an end of the curve counts as an acceleration border that may go, unless a hold is there
+    auto left_a = [&](std::size_t seg) { return seg == 0 ? !e.rest_start : is_acceleration(e, seg - 1); };
+    auto right_a = [&](std::size_t seg) { return seg + 1 == count ? !e.rest_end : is_acceleration(e, seg); };
     auto a_cancellable = [&](std::size_t seg) { return left_a(seg) && right_a(seg); };
     auto cancel_segment = [&](std::size_t seg) {
         if (seg == 0) cancel(e, 0, std::nullopt, true);
@@ -302,10 +355,10 @@ bool repair(Events& e, const Placed& p, std::size_t s, std::span<const double> x
     std::size_t first = s, last = s;
     while (first > 0 && is_acceleration(e, first - 1)) --first;
     while (last + 1 < count && is_acceleration(e, last)) ++last;
-    if (first == 0 && last + 1 == count) return false;
-    if (first == 0) cancel(e, last, std::nullopt, true);
-    else if (last + 1 == count) cancel(e, first - 1, std::nullopt, false);
-    else cancel(e, first - 1, last, false);
+    if (first > 0 && last + 1 < count) cancel(e, first - 1, last, false);
+    else if (first == 0 && last + 1 < count) e.rest_start ? cancel_head(e, last) : cancel(e, last, std::nullopt, true);
+    else if (first > 0 && last + 1 == count) e.rest_end ? cancel_tail(e, first - 1) : cancel(e, first - 1, std::nullopt, false);
+    else return false;
     return true;
 }
 
@@ -314,26 +367,32 @@ bool moves_enough(const Segment& s, std::span<const double> x, double need) {
     return moved > 0 && moved >= need;
 }
 
-}  // namespace
+// What every stretch of a curve is judged by: thresholds of the whole curve.
+struct Thresholds {
+    double length;              // frames: the artifact threshold
+    double least_displacement;  // a velocity run's least swing
+    double least_slope_change;  // an acceleration run's least swing (of d)
+    double min_displacement;    // every segment moves this far
+};
 
-std::vector<Segment> segment(std::span<const double> x, double rate, const SegmentOptions& options) {
+// The segments of a stretch `x` (frames from 0), with the differences of the
+// holds before and after it when it has them (raw_events); nullopt when it
+// has none that obey the rules (a stretch between two holds, or next to one).
+// Without holds, an empty result means the curve cannot move far enough in
+// one segment.
+std::optional<std::vector<Segment>> segment_stretch(std::span<const double> x, std::optional<double> before,
+                                                    std::optional<double> after, const Thresholds& t) {
     const std::size_t n = x.size();
-    if (n < 2) return {};
-    Events e = raw_events(x);
+    Events e = raw_events(x, before, after);
     // a run's score: its length over the threshold, or its swing over the
     // least swing that counts, whichever is smaller; below 1 it is an artifact
-    const double threshold = options.artifact_frames(rate);
-    auto [low, high] = std::minmax_element(x.begin(), x.end());
-    double peak_slope = 0;
-    for (std::size_t k = 0; k + 1 < n; ++k) peak_slope = std::max(peak_slope, std::abs(x[k + 1] - x[k]));
-    const double least_displacement = options.min_swing * (*high - *low);
-    const double least_slope_change = options.min_speed_swing * peak_slope;
     const double infinity = std::numeric_limits<double>::infinity();
     auto score = [&](const Run& r) {
-        double by_length = threshold > 0 ? r.length / threshold : infinity;
+        double by_length = t.length > 0 ? r.length / t.length : infinity;
         // a run cut by an end of the clip shows only part of its swing: length only
-        double least = r.kind == Kind::velocity ? least_displacement : least_slope_change;
-        double by_swing = least > 0 && !r.at_start && !r.at_end ? r.swing / least : infinity;
+        double least = r.kind == Kind::velocity ? t.least_displacement : t.least_slope_change;
+        bool cut = (r.at_start || r.at_end) && !r.rest;
+        double by_swing = least > 0 && !cut ? r.swing / least : infinity;
         return std::min(by_length, by_swing);
     };
     while (true) {
@@ -345,23 +404,178 @@ std::vector<Segment> segment(std::span<const double> x, double rate, const Segme
     while (true) {
         if (!place(e, n, borders)) {
             // events closer than a frame on both sides: drop the shortest run
-            cancel(e, *shortest_run(e, x));
+            std::optional<Run> shortest = shortest_run(e, x);
+            if (!shortest) return std::nullopt;  // only runs at a hold's side are left
+            cancel(e, *shortest);
             continue;
         }
         Placed p = segments_of(e, borders, n);
         auto bad = std::find_if(p.segments.begin(), p.segments.end(),
-                                [&](const Segment& s) { return !moves_enough(s, x, options.min_displacement); });
+                                [&](const Segment& s) { return !moves_enough(s, x, t.min_displacement); });
         if (bad == p.segments.end()) return std::move(p.segments);
-        if (repair(e, p, static_cast<std::size_t>(bad - p.segments.begin()), x, options.min_displacement)) continue;
-        // one segment left: it goes the way the curve goes, if far enough
+        if (repair(e, p, static_cast<std::size_t>(bad - p.segments.begin()), x, t.min_displacement)) continue;
+        // one segment left: it goes the way the curve goes, if far enough;
+        // after a hold it speeds up (B, R), before one it slows down (G, Y)
+        if (e.rest_start && e.rest_end) return std::nullopt;
         double moved = x[n - 1] - x[0];
         Segment whole{p.segments[0].kineteme, 0, n - 1};
-        if (moved * velocity_sign(whole.kineteme) < 0) {
+        if (e.rest_start) whole.kineteme = moved > 0 ? Kineteme::B : Kineteme::R;
+        else if (e.rest_end) whole.kineteme = moved > 0 ? Kineteme::G : Kineteme::Y;
+        else if (moved * velocity_sign(whole.kineteme) < 0) {
             e.velocity *= -1;
             whole = segments_of(e, {}, n).segments[0];
         }
-        if (!moves_enough(whole, x, options.min_displacement)) return {};
-        return {whole};
+        if (!moves_enough(whole, x, t.min_displacement)) {
+            if (e.rest_start || e.rest_end) return std::nullopt;
+            return std::vector<Segment>{};
+        }
+        return std::vector<Segment>{whole};
+    }
+}
+
+// A hold: frames begin..end of the curve.
+struct Hold {
+    std::size_t begin, end;
+};
+
+// The maximal runs of intervals slower than the hold speed that last at
+// least the artifact threshold (and at least one frame).
+std::vector<Hold> find_holds(std::span<const double> x, double rate, const SegmentOptions& options) {
+    std::vector<Hold> holds;
+    if (!(options.hold_speed > 0) || x.size() < 2) return holds;
+    const double limit = options.hold_speed / rate;  // per frame
+    const double least = std::max(1.0, options.artifact_frames(rate));
+    std::optional<std::size_t> from;
+    for (std::size_t k = 0; k + 1 <= x.size(); ++k) {
+        bool slow = k + 1 < x.size() && std::abs(x[k + 1] - x[k]) < limit;
+        if (slow && !from) from = k;
+        if (!slow && from) {
+            if (static_cast<double>(k - *from) >= least) holds.push_back({*from, k});
+            from.reset();
+        }
+    }
+    return holds;
+}
+
+// A moving stretch between two holds is judged as a velocity run is: when it
+// lasts less than the artifact threshold or its swing (the range of the curve
+// over it) is below the least displacement, it is an artifact, and it joins
+// the holds around it into one. A stretch between a hold and an end of the
+// clip is judged by its length alone (it is cut) and joins its hold. Each
+// stretch is judged on its own frames, so the order does not matter.
+void join_faint_stretches(std::vector<Hold>& holds, std::span<const double> x, const Thresholds& t) {
+    if (holds.empty()) return;
+    const std::size_t n = x.size();
+    auto short_ = [&](std::size_t from, std::size_t to) { return static_cast<double>(to - from) < t.length; };
+    if (short_(0, holds.front().begin)) holds.front().begin = 0;
+    if (short_(holds.back().end, n - 1)) holds.back().end = n - 1;
+    std::vector<Hold> joined{holds.front()};
+    for (std::size_t h = 1; h < holds.size(); ++h) {
+        std::size_t from = joined.back().end, to = holds[h].begin;
+        auto [low, high] = std::minmax_element(x.begin() + static_cast<std::ptrdiff_t>(from),
+                                               x.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+        bool faint = t.least_displacement > 0 && *high - *low < t.least_displacement;
+        if (short_(from, to) || faint) joined.back().end = holds[h].end;
+        else joined.push_back(holds[h]);
+    }
+    holds = std::move(joined);
+}
+
+// The segments of the curve with these holds, or the index of a hold that
+// must go (segments.hpp, "Holds").
+struct WithHolds {
+    std::vector<Segment> segments;
+    std::optional<std::size_t> drop;
+};
+
+WithHolds segment_with_holds(std::span<const double> x, const std::vector<Hold>& holds, const Thresholds& t) {
+    const std::size_t n = x.size();
+    WithHolds out;
+    auto shorter = [&](std::size_t h, std::size_t g) {  // of two holds, the shorter; the later on a tie
+        return holds[h].end - holds[h].begin < holds[g].end - holds[g].begin ? h : g;
+    };
+    std::size_t from = 0;
+    for (std::size_t h = 0; h <= holds.size(); ++h) {
+        std::size_t to = h < holds.size() ? holds[h].begin : n - 1;
+        if (to > from) {
+            std::optional<double> before, after;
+            if (h > 0) before = x[from] - x[from - 1];
+            if (h < holds.size()) after = x[to + 1] - x[to];
+            std::optional<std::vector<Segment>> s = segment_stretch(x.subspan(from, to - from + 1), before, after, t);
+            if (!s || s->empty()) {  // (empty only without holds: then no hold is next to it)
+                if (h > 0 && h < holds.size()) out.drop = shorter(h - 1, h);
+                else if (h > 0) out.drop = h - 1;
+                else if (h < holds.size()) out.drop = h;
+                return out;
+            }
+            for (Segment& g : *s) {
+                g.begin += from;
+                g.end += from;
+                out.segments.push_back(g);
+            }
+        }
+        if (h < holds.size()) {
+            out.segments.push_back({Kineteme::H, holds[h].begin, holds[h].end});
+            from = holds[h].end;
+        }
+    }
+    // the values of the holds: the mean, clamped so that both neighbours keep
+    // their signs and move at least min_displacement (something when that is
+    // 0, and a hair more, so that the sums below cannot round it away)
+    auto [low, high] = std::minmax_element(x.begin(), x.end());
+    const double need = std::max(t.min_displacement * (1 + 1e-9), 1e-9 * std::max(1.0, *high - *low));
+    for (std::size_t i = 0, h = 0; i < out.segments.size(); ++i) {
+        Segment& g = out.segments[i];
+        if (g.kineteme != Kineteme::H) continue;
+        double sum = 0;  // of the differences from the first value: a constant run keeps its value exactly
+        for (std::size_t k = g.begin; k <= g.end; ++k) sum += x[k] - x[g.begin];
+        double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+        bool legal = true;
+        if (i > 0) {  // it ends at the hold: G needs v above its start, Y below
+            const Segment& p = out.segments[i - 1];
+            legal = legal && (p.kineteme == Kineteme::G || p.kineteme == Kineteme::Y);
+            if (velocity_sign(p.kineteme) > 0) lo = std::max(lo, x[p.begin] + need);
+            else hi = std::min(hi, x[p.begin] - need);
+        }
+        if (i + 1 < out.segments.size()) {  // it starts at the hold: B needs v below its end, R above
+            const Segment& q = out.segments[i + 1];
+            legal = legal && (q.kineteme == Kineteme::B || q.kineteme == Kineteme::R);
+            if (velocity_sign(q.kineteme) > 0) hi = std::min(hi, x[q.end] - need);
+            else lo = std::max(lo, x[q.end] + need);
+        }
+        // (the neighbours' kinds hold by construction; checked all the same,
+        // so that no output can break the rules)
+        if (!legal || lo > hi) {
+            out.drop = h;
+            return out;
+        }
+        g.value = std::clamp(x[g.begin] + sum / static_cast<double>(g.end - g.begin + 1), lo, hi);
+        ++h;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<Segment> segment(std::span<const double> x, double rate, const SegmentOptions& options) {
+    const std::size_t n = x.size();
+    if (n < 2) return {};
+    auto [low, high] = std::minmax_element(x.begin(), x.end());
+    double peak_slope = 0;
+    for (std::size_t k = 0; k + 1 < n; ++k) peak_slope = std::max(peak_slope, std::abs(x[k + 1] - x[k]));
+    const Thresholds t{options.artifact_frames(rate), options.min_swing * (*high - *low),
+                       options.min_speed_swing * peak_slope, options.min_displacement};
+    std::vector<Hold> holds = find_holds(x, rate, options);
+    join_faint_stretches(holds, x, t);
+    if (holds.size() == 1 && holds[0].begin == 0 && holds[0].end == n - 1) {
+        double sum = 0;
+        for (double v : x) sum += v - x[0];
+        return {{Kineteme::H, 0, n - 1, x[0] + sum / static_cast<double>(n)}};
+    }
+    while (true) {
+        WithHolds s = segment_with_holds(x, holds, t);
+        if (!s.drop) return std::move(s.segments);
+        holds.erase(holds.begin() + static_cast<std::ptrdiff_t>(*s.drop));
     }
 }
 

@@ -43,6 +43,70 @@
 // left a dip) is repaired: the acceleration run it is or touches is
 // cancelled, or else its one inflection moves to a frame where both sides
 // move far enough, or else the velocity run around it is cancelled.
+//
+// Holds (notation 2; `hold_speed` > 0). A *hold* is a maximal run of
+// intervals whose speed |d[k]| × rate is below `hold_speed`, lasting at least
+// the artifact threshold (and at least one frame): frames a..b become one H
+// segment. Holds come first, found on the curve as given; the moving
+// stretches between them and the clip's ends are then segmented one by one
+// by the rules above, with the swing thresholds of the whole curve (its
+// range and peak speed), and no run spans a hold. Holds first, because (1) a
+// hold is a measured fact of the curve and lasts at least the threshold, so
+// no artifact rule could cancel it; (2) inside a rest the velocity and
+// acceleration signs are noise, and cancelling their runs first merges them
+// into the atoms around the rest, which moves those atoms' borders into it
+// and can leave any state at its borders (a dip cancelled next to a rest can
+// leave G on both sides, and H->G is forbidden); (3) a swing measured across
+// a rest would count its drift. The artifact rules then apply to what lies
+// between holds as to any run: a stretch between two holds is a velocity run
+// (it starts and ends at rest); shorter than the artifact threshold, or
+// moving less than the least swing, it is an artifact, and it and the two
+// holds become one hold. A stretch between a hold and an end of the clip is
+// cut by the end and judged by its length alone; short, it joins its hold.
+//
+// The transition rules hold by construction. At a hold's first frame a the
+// speed falls below the threshold, |d[a]| < hold_speed / rate <= |d[a-1]|,
+// so c[a] = d[a] - d[a-1] has the sign of -d[a-1], whatever the sign of
+// d[a]: the curve decelerates into the hold, and the stretch before it ends
+// in G (d[a-1] > 0) or Y. At its last frame b the speed rises, |d[b-1]| <
+// |d[b]|, so c[b] has the sign of d[b]: the stretch after it starts in B or
+// R. A stretch is segmented with exactly these end accelerations (c at its
+// end frames uses the hold's difference), so its raw word starts speeding
+// up and ends slowing down, and every cancellation keeps that:
+//   - cancelling a pair of events inside leaves both end states as they were;
+//   - an acceleration run at an end next to a hold is never cancelled: that
+//     flips only the acceleration of the end state, and G or Y becomes B or
+//     R, B or R becomes G or Y (B [G] H keeps its short G, as B [G] R does);
+//   - a velocity run at an end next to a hold is complete, not cut: it is
+//     judged by its length and its swing, and cancelled together with the
+//     acceleration events between it and the hold. Before a hold, the state
+//     just before its velocity event then lasts into the hold, and that state
+//     slows down (a velocity reaches 0 decelerating): ... R Y B G H loses its
+//     faint B G and becomes R Y H. After a hold, the state just after the
+//     event reaches back to the hold, and it speeds up (at a velocity event
+//     the acceleration has the new velocity's sign);
+//   - repairs cancel at a hold's side only so, and the one-segment fallback
+//     speeds up after a hold and slows down before one.
+// What cannot be done drops a hold (its frames join the stretches around it,
+// and the curve is segmented again): a stretch between two holds whose only
+// segmentation that moves far enough is one segment, which cannot both speed
+// up and slow down, drops the shorter of the two; a hold no value fits
+// (below) goes. At the clip's ends nothing is needed: a track may start or
+// end with H. A curve that is one hold from start to end is that one H
+// segment (analyze() makes it a constant track at the same value).
+//
+// Values. A hold keeps one value v (Segment::value): the mean of the curve
+// over its frames, clamped so that its neighbours keep their signs and move
+// at least `min_displacement` m: with x[p] where the atom before it begins
+// and x[q] where the atom after it ends, G before needs v >= x[p] + m, Y
+// before v <= x[p] - m, B after v <= x[q] - m, R after v >= x[q] + m. So the
+// curve's drift inside the hold, x[b] - x[a], goes to its two neighbours:
+// the atom before ends at v instead of x[a], the one after starts at v
+// instead of x[b], and every other border keeps the curve's value. v lies
+// within the curve's range over the hold (both neighbours move at least m
+// to or from x[a] and x[b]). Only G H B and Y H R can leave no value (the
+// curve drifts back inside the hold by more than its neighbours move: it
+// really turns there); that hold goes.
 #pragma once
 
 #include <cstddef>
@@ -61,6 +125,8 @@ struct SegmentOptions {
     double min_swing = 0.05;         // velocity runs moving less than this fraction of the range are artifacts
     double min_speed_swing = 0.6;    // acceleration runs changing the speed by less than this fraction
                                      // of the peak speed are artifacts (0 turns either test off)
+    double hold_speed = 0;           // curve units per second: slower than this for at least `artifact`
+                                     // is a hold (0: no holds)
 
     double artifact_frames(double rate) const { return unit == Unit::frames ? artifact : artifact * rate / 1000; }
 };
@@ -71,16 +137,18 @@ struct SegmentOptions {
 struct Segment {
     Kineteme kineteme;
     std::size_t begin, end;
+    double value = 0;  // a hold (H): the value it keeps (see "Values" above); 0 otherwise
 };
 
 // The segments of a curve sampled at `rate`. Returns no segment when the
 // curve has fewer than 2 samples or cannot move `min_displacement` in one
-// segment (the caller makes it a constant track). Contract: rate > 0.
+// segment (the caller makes it a constant track). With holds, every H lies
+// between a G or Y and a B or R, or at an end. Contract: rate > 0.
 std::vector<Segment> segment(std::span<const double> curve, double rate, const SegmentOptions& options = {});
 
 // The state of every frame: frame k is in the segment with begin <= k < end
 // (the last frame in the last segment). Two-state: +1 rising (B, G), -1
-// falling (R, Y).
+// falling (R, Y), 0 in a hold.
 std::vector<Kineteme> frame_states(std::span<const Segment> segments, std::size_t frames);
 std::vector<int> frame_velocity_signs(std::span<const Segment> segments, std::size_t frames);
 

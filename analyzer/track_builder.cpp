@@ -46,11 +46,21 @@ checked::Track quantitative_track(const Dof& dof, std::span<const double> filter
                                   int decimals) {
     checked::Track t = empty_track(dof);
     t.form = checked::TrackForm::quantitative;
-    long long start = to_steps(filtered[segments.front().begin], decimals);
+    // the value at the end of segment i: a hold's own value for a hold and
+    // for the atom that ends where one begins, else the curve's
+    auto end_value = [&](std::size_t i) {
+        if (segments[i].kineteme == Kineteme::H) return segments[i].value;
+        if (i + 1 < segments.size() && segments[i + 1].kineteme == Kineteme::H) return segments[i + 1].value;
+        return filtered[segments[i].end];
+    };
+    const Segment& first = segments.front();
+    long long start = to_steps(first.kineteme == Kineteme::H ? first.value : filtered[first.begin], decimals);
     t.initial = from_steps(start, decimals);
-    for (const Segment& s : segments) {
-        long long end = to_steps(filtered[s.end], decimals);
-        t.atoms.push_back({s.kineteme, static_cast<double>(s.end - s.begin), from_steps(end - start, decimals)});
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const Segment& s = segments[i];
+        long long end = to_steps(end_value(i), decimals);
+        double displacement = s.kineteme == Kineteme::H ? 0.0 : from_steps(end - start, decimals);
+        t.atoms.push_back({s.kineteme, static_cast<double>(s.end - s.begin), displacement});
         t.word.push_back(s.kineteme);
         start = end;
     }

@@ -3,7 +3,10 @@
 // value. Values on the borders are rounded to `decimals` places first and
 // displacements are differences of the rounded values, so a track's initial
 // value plus its displacements is its rounded end value exactly (in units of
-// the last decimal place), and no error accumulates along the track.
+// the last decimal place), and no error accumulates along the track. A hold
+// (H) has displacement 0: its value (Segment::value) is the border value on
+// both its sides, so the atom before it ends there and the one after it
+// starts there (segments.hpp, "Values").
 #pragma once
 
 #include <span>

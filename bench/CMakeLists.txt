@@ -21,6 +21,12 @@ target_link_libraries(hal_bench_analyzer PRIVATE hal_analyzer hal_corpus benchma
 add_executable(hal_bench_compiler compiler_bench.cpp)
 target_link_libraries(hal_bench_compiler PRIVATE hal_compiler hal_corpus benchmark::benchmark)
 
+# Composition: expanding a 62-DOF cycle repeated 10,000 times (from CMU
+# 16_15's analysis, or generated), plain and mirrored and phased, atoms/s and
+# cycles/s; parse + check + expand of a composed file, bytes/s and atoms/s.
+add_executable(hal_bench_compose compose_bench.cpp)
+target_link_libraries(hal_bench_compose PRIVATE hal_compose hal_analyzer hal_corpus benchmark::benchmark)
+
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.
 if(HAL_BUILD_TESTS)
@@ -36,4 +42,6 @@ if(HAL_BUILD_TESTS)
     COMMAND hal_bench_analyzer --benchmark_min_time=0.01 --benchmark_filter=BM_Segment)
   add_test(NAME bench.compiler_runs
     COMMAND hal_bench_compiler --benchmark_min_time=0.01 --benchmark_filter=BM_CompileAction)
+  add_test(NAME bench.compose_runs
+    COMMAND hal_bench_compose --benchmark_min_time=0.01 --benchmark_filter=BM_FrontEndComposed)
 endif()

@@ -24,6 +24,7 @@
 #include "cli/progress.hpp"
 #include "diagnostics/render.hpp"
 #include "grammar/script_writer.hpp"
+#include "measures/cycle_script.hpp"
 
 namespace hal::cli {
 namespace {
@@ -32,6 +33,13 @@ namespace fs = std::filesystem;
 
 unsigned hardware_threads() { return std::max(std::thread::hardware_concurrency(), 1u); }
 
+// hal analyze's analysis: the library's, with holds (docs/analyzer.md, "Holds").
+analyzer::AnalyzeOptions with_holds() {
+    analyzer::AnalyzeOptions o;
+    o.holds.speed = analyzer::default_hold_speed;
+    return o;
+}
+
 struct AnalyzeCommandOptions {
     std::vector<std::string> inputs;
     std::string output, list;
@@ -39,10 +47,12 @@ struct AnalyzeCommandOptions {
     double rate = 0;
     bool rate_given = false;
     std::string dofs;
-    analyzer::AnalyzeOptions analysis;
+    analyzer::AnalyzeOptions analysis = with_holds();
     std::string min_atom;  // DURATION; set from analysis.segments when not given
     int jobs = static_cast<int>(hardware_threads());
     bool quiet = false;
+    bool cycles = false;                    // --cycles: one cycle and its repetition (docs/analyzer.md, "Cycles")
+    measures::CyclesOptions cycle_options;  // --cycle-dof
 };
 
 std::string duration_text(const analyzer::SegmentOptions& s) {
@@ -78,6 +88,7 @@ std::string check_options(AnalyzeCommandOptions& o) {
     if (!(std::isfinite(segments.min_swing) && segments.min_swing >= 0)) return "--min-swing must be 0 or more";
     if (!(std::isfinite(segments.min_speed_swing) && segments.min_speed_swing >= 0))
         return "--min-speed-swing must be 0 or more";
+    if (!(std::isfinite(o.analysis.holds.speed) && o.analysis.holds.speed >= 0)) return "--hold-speed must be 0 or more";
     if (o.analysis.track.decimals < 0 || o.analysis.track.decimals > 9) return "--decimals must be from 0 to 9";
     if (o.jobs < 1) return "--jobs must be at least 1";
     if (!o.min_atom.empty() && !parse_duration(o.min_atom, o.analysis.segments))
@@ -151,7 +162,23 @@ Outcome analyze_capture(const AnalyzeCommandOptions& o, const std::string& input
     origin.source = input;
     origin.skeleton = skeleton_reference(loaded->format == Format::amc ? loaded->skeleton_path : input, script_folder);
     analyzer::Analysis analysis = analyzer::analyze(motion, dofs, o.analysis, origin);
-    outcome.script = write_script(analysis.script);
+    if (o.cycles) {
+        std::string error;
+        measures::CyclesProblem problem;
+        std::optional<measures::Cycles> cycles =
+            measures::cycles_of(motion, analysis.script, o.analysis, o.cycle_options, error, problem);
+        if (!cycles) {
+            render_plain_error(reports, problem == measures::CyclesProblem::dof
+                                            ? fmt::format("--cycle-dof: {} (name the DOF whose minima part the "
+                                                          "cycles, e.g. lThigh.Xrotation)", error)
+                                            : fmt::format("'{}': {}", input, error));
+            outcome.status = problem == measures::CyclesProblem::no_cycles ? status_diagnostics : status_usage;
+            return outcome;
+        }
+        outcome.script = std::move(cycles->text);
+    } else {
+        outcome.script = write_script(analysis.script);
+    }
     outcome.counts = analysis.counts;
     outcome.dof_seconds = static_cast<double>(analysis.counts.dofs) * static_cast<double>(motion.clip.frames - 1) *
                           motion.clip.frame_time;
@@ -346,7 +373,7 @@ std::string dof_help() {
 
 void add_analyze_command(CLI::App& app, int& status) {
     auto options = std::make_shared<AnalyzeCommandOptions>();
-    const analyzer::AnalyzeOptions defaults;
+    const analyzer::AnalyzeOptions defaults = with_holds();
     CLI::App* sub = app.add_subcommand(
         "analyze", "Analyse motion capture into a script: BVH or AMC, one file or a batch of files and folders");
     sub->add_option("inputs", options->inputs, "A .bvh or .amc file; several files or folders make a batch")
@@ -386,6 +413,12 @@ void add_analyze_command(CLI::App& app, int& status) {
                                 "speed are noise (default: {})",
                                 defaults.segments.min_speed_swing))
         ->type_name("F");
+    sub->add_option("--hold-speed", options->analysis.holds.speed,
+                    fmt::format("A DOF slower than this for at least --min-atom is at rest: a hold, H (notation 2).\n"
+                                "In degrees per second; translations: this × {:g} of the skeleton's height per second.\n"
+                                "0: no holds, a notation 1 script (default: {:g})",
+                                defaults.holds.height_per_degree, defaults.holds.speed))
+        ->type_name("DEG/S");
     sub->add_option("--constant-below", options->analysis.track.rotation_tolerance,
                     fmt::format("A rotation whose range is at most this is written as constant (default: {})",
                                 defaults.track.rotation_tolerance))
@@ -398,6 +431,15 @@ void add_analyze_command(CLI::App& app, int& status) {
                                 hardware_threads()))
         ->type_name("N");
     sub->add_flag("-q,--quiet", options->quiet, "No progress on standard error during a batch");
+    CLI::Option* cycles = sub->add_flag(
+        "--cycles", options->cycles,
+        "A periodic capture (a walk) as one cycle and its repetition: 'play lead_in', 'then cycle repeat N',\n"
+        "'then tail', cycles whose words differ written out (notation 2; 'hal expand' gives the flat script)");
+    sub->add_option("--cycle-dof", options->cycle_options.cycle_dof,
+                    "With --cycles: the DOF whose minima part the cycles (default: lfemur.rx, CMU's left hip,\n"
+                    "whose minima are its flexion maxima; in the CMU BVH conversions lThigh.Xrotation)")
+        ->type_name("DOF")
+        ->needs(cycles);
     sub->footer(
         "One capture: its script goes to -o FILE, or to standard output. A batch (several inputs, a folder, or\n"
         "--list): folders are searched for .bvh and .amc files, and each script goes to -o DIR with the path\n"
@@ -406,6 +448,8 @@ void add_analyze_command(CLI::App& app, int& status) {
         "Progress goes to standard error, then a summary with every failure and its reason.\n"
         "The script names its skeleton (the BVH itself, or the AMC's ASF) relative to its own folder, so that\n"
         "'hal check' finds it. Scripts are written whole or not at all.\n"
+        "--cycles needs at least two cycles (three minima of --cycle-dof, a period apart); with fewer, or when no\n"
+        "DOF repeats its word from cycle to cycle, it writes nothing and exits with status 1.\n"
         "Exit status: 0 success, 1 an input has problems (reported file:line:col), 2 usage or I/O error.");
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;

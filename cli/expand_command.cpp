@@ -31,7 +31,12 @@ std::string rebased(const std::string& skeleton, const std::string& script, cons
     fs::path folder = fs::weakly_canonical(fs::absolute(output, ec).parent_path(), ec);
     if (ec) return skeleton;
     fs::path relative = target.lexically_relative(folder);
-    return relative.empty() ? target.string() : relative.generic_string();
+    // a path that would climb to the root is written absolute
+    std::size_t up = 0, depth = 0;
+    for (const fs::path& part : relative) up += part == "..";
+    for (const fs::path& part : folder.relative_path()) depth += !part.empty();
+    if (relative.empty() || up >= depth) return target.generic_string();
+    return relative.generic_string();
 }
 
 int run_expand(const ExpandOptions& o) {

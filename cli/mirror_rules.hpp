@@ -1,8 +1,8 @@
 // What composition needs from the script's skeleton (compose::SkeletonFacts):
 // each DOF's rest value, and its mirror image from the skeleton's geometry
 // (runtime/mirror.hpp) with the script's 'pair' lines overriding pairing by
-// name. Bridges the runtime and the composition stage, which does not read
-// skeletons itself.
+// name. A thin caller of compose/skeleton_facts.hpp, where the rules live
+// (so that tests and benchmarks use the same ones).
 #pragma once
 
 #include "compose/expand.hpp"

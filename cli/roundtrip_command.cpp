@@ -35,9 +35,10 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
     const metrics::MotionError& e = r.error;
     std::cout << fmt::format("file       {} ({} frames at {:.6g} fps, {} DOFs analysed)\n", o.input, capture.clip.frames,
                              capture.clip.rate(), e.dofs.size());
-    std::cout << fmt::format("analysis   cutoff {:g} Hz, min swing {:g}, min speed swing {:g}\n",
+    std::cout << fmt::format("analysis   cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}\n",
                              o.analysis.lowpass.cutoff_hz, o.analysis.segments.min_swing,
-                             o.analysis.segments.min_speed_swing);
+                             o.analysis.segments.min_speed_swing,
+                             o.analysis.holds.speed > 0 ? fmt::format(", holds below {:g} deg/s", o.analysis.holds.speed) : "");
     std::cout << fmt::format("method     {}{}\n", o.method, o.method == "smooth" ? ", ends " + o.ends : "");
     std::cout << fmt::format("script     {} bytes, {:.3g}% of the file's {} bytes\n", r.script.size(),
                              100.0 * static_cast<double>(r.script.size()) / static_cast<double>(file_bytes), file_bytes);
@@ -62,11 +63,11 @@ void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const
     const metrics::MotionError& e = r.error;
     std::cout << fmt::format(
         "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},"
-        "\"min_speed_swing\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},\"atoms_per_dof_second\":{},"
+        "\"min_speed_swing\":{},\"hold_speed\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},\"atoms_per_dof_second\":{},"
         "\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"p99_position\":{},\"max_position\":{},"
         "\"height\":{},\"dofs\":[",
         json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, o.ends, o.analysis.lowpass.cutoff_hz,
-        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, r.script.size(), file_bytes, r.total_atoms,
+        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, o.analysis.holds.speed, r.script.size(), file_bytes, r.total_atoms,
         r.atoms_per_dof_second(), e.mean_angle, e.max_angle, e.mean_position, e.p99_position, e.max_position, e.height);
     for (std::size_t i = 0; i < e.dofs.size(); ++i) {
         const metrics::DofError& d = e.dofs[i];
@@ -83,6 +84,7 @@ std::string check_analysis(const analyzer::AnalyzeOptions& a) {
     if (!(std::isfinite(a.segments.min_swing) && a.segments.min_swing >= 0)) return "--min-swing must be 0 or more";
     if (!(std::isfinite(a.segments.min_speed_swing) && a.segments.min_speed_swing >= 0))
         return "--min-speed-swing must be 0 or more";
+    if (!(std::isfinite(a.holds.speed) && a.holds.speed >= 0)) return "--hold-speed must be 0 or more";
     return {};
 }
 
@@ -160,12 +162,18 @@ void add_roundtrip_command(CLI::App& app, int& status) {
     sub->add_option("--min-speed-swing", options->analysis.segments.min_speed_swing,
                     "The analysis's speed-bump rule, as for hal analyze (default: 0, off)")
         ->type_name("F");
+    sub->add_option("--hold-speed", options->analysis.holds.speed,
+                    "The analysis's holds, as for hal analyze (default: 0, no holds)")
+        ->type_name("DEG/S");
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
-    sub->footer("The analysis is hal analyze's without its two swing rules (the paper's segmentation: the filter and\n"
-                "the 50 ms rule); --min-swing 0.05 --min-speed-swing 0.6 gives hal analyze's defaults.\n"
+    sub->footer(fmt::format(
+                "The analysis is hal analyze's without its two swing rules and its holds (the paper's segmentation: the\n"
+                "filter and the 50 ms rule); --min-swing 0.05 --min-speed-swing 0.6 --hold-speed {:g} gives hal analyze's\n"
+                "defaults.\n"
                 "Errors are against the original, unfiltered capture: per DOF over every frame (degrees, or length\n"
                 "units for translations), and per joint position through forward kinematics.\n"
-                "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.");
+                "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.",
+                analyzer::default_hold_speed));
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
         status = run_roundtrip(*options);

@@ -23,17 +23,25 @@ std::optional<std::filesystem::path> declared_skeleton(const ast::Script& script
 
 namespace {
 
-// Checks one module's tracks against its declared skeleton; returns the
-// skeleton when it reads.
-std::optional<runtime::Skeleton> check_skeleton(const compose::Program& program, std::size_t m, Diagnostics& out) {
+// Checks one module's tracks against its declared skeleton — an imported
+// script that declares none, against the main script's (`main`) — and
+// returns the skeleton it declares when that reads.
+std::optional<runtime::Skeleton> check_skeleton(const compose::Program& program, std::size_t m,
+                                                const runtime::Skeleton* main, Diagnostics& out) {
     const compose::Module& module = *program.modules[m];
     std::optional<std::filesystem::path> path = declared_skeleton(module.ast, *module.file);
-    if (!path) return std::nullopt;
     Diagnostics found;
-    std::string why;
-    std::optional<runtime::Skeleton> skeleton = load_skeleton(path->string(), why);
-    if (skeleton) check_tracks_against(module.ast, *module.file, channels_of(*skeleton), found);
-    else skeleton_unusable(*skeleton_line(module.ast), *module.file, why, found);
+    std::optional<runtime::Skeleton> skeleton;
+    if (!path) {
+        if (m > 0 && main)
+            check_tracks_against(module.ast, *module.file, channels_of(*main), found,
+                                 program.main().script ? program.main().script->skeleton : std::string());
+    } else {
+        std::string why;
+        skeleton = load_skeleton(path->string(), why);
+        if (skeleton) check_tracks_against(module.ast, *module.file, channels_of(*skeleton), found);
+        else skeleton_unusable(*skeleton_line(module.ast), *module.file, why, found);
+    }
     for (Diagnostic d : found.items()) {
         d.file = program.file_of(m);
         out.add(std::move(d));
@@ -49,7 +57,8 @@ FrontEnd run_front_end(SourceFile source, bool with_skeleton, bool check_all) {
     f.program = compose::load_program(std::move(source), read, f.diagnostics);
     if (with_skeleton)
         for (std::size_t m = 0; m < f.program.modules.size(); ++m) {
-            std::optional<runtime::Skeleton> skeleton = check_skeleton(f.program, m, f.diagnostics);
+            std::optional<runtime::Skeleton> skeleton =
+                check_skeleton(f.program, m, f.skeleton ? &*f.skeleton : nullptr, f.diagnostics);
             if (m == 0) f.skeleton = std::move(skeleton);
         }
     const checked::Script* script = f.program.main().script ? &*f.program.main().script : nullptr;
@@ -93,6 +102,10 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
     const checked::Script* script = front.script();
     if (!script) {
         report_diagnostics(front);
+        return std::nullopt;
+    }
+    if (script->actions.empty()) {
+        render_plain_error(std::cerr, fmt::format("'{}' has no action", script_path));
         return std::nullopt;
     }
     const checked::Action* chosen = &script->actions.front();

@@ -142,6 +142,7 @@ public:
         return v;
     }
     double displacement(std::int64_t coded, Kineteme k) const {
+        if (k == Kineteme::H) return 0;  // a hold's displacement is not coded: it is 0
         double v = value(coded, "displacement");
         if (v == 0) fail("zero displacement");
         if ((v > 0) != (velocity_sign(k) > 0)) fail(fmt::format("{} atom with a displacement of the wrong sign", to_char(k)));
@@ -150,26 +151,31 @@ public:
     // Frames, and the frames the checker gets back from the text write_script writes.
     std::pair<double, double> frames(std::int64_t coded) const {
         double f = number(coded, raw_times_, times_);
-        if (!(f > 0) || !std::isfinite(f)) fail("duration not positive");
-        if (f == std::floor(f)) {
-            if (f > max_magnitude) fail("duration out of range");
-            return {f, f};
-        }
-        double seconds = f / script_.rate;  // written in seconds when not whole
-        if (!(seconds >= DBL_MIN) || seconds > max_magnitude) fail("duration out of range");
-        return {f, seconds * script_.rate};
+        if (const char* problem = frames_problem(f, script_.rate)) fail(fmt::format("duration {}", problem));
+        return {f, f == std::floor(f) ? f : f / script_.rate * script_.rate};
     }
     [[noreturn]] void fail(const std::string& message) const {
         throw Failure{at_, fmt::format("track {}.{}: {}", shown(script_.joints[track_.joint]),
                                        shown(script_.channels[track_.channel]), message)};
     }
 
-private:
     static double number(std::int64_t coded, bool raw, const Grid& g) {
         if (raw) return std::bit_cast<double>(coded);
         if (std::llabs(coded) > max_steps) return HUGE_VAL;
         return g.value(coded);
     }
+    // What is wrong with a duration of `f` frames for the checker (nullptr:
+    // nothing): it is positive and finite, at most 1e9 frames when whole,
+    // else (written in seconds) from DBL_MIN to 1e9 seconds.
+    static const char* frames_problem(double f, double rate) {
+        if (!(f > 0) || !std::isfinite(f)) return "not positive";
+        if (f == std::floor(f)) return f > max_magnitude ? "out of range" : nullptr;
+        double seconds = f / rate;  // written in seconds when not whole
+        if (!(seconds >= DBL_MIN) || seconds > max_magnitude) return "out of range";
+        return nullptr;
+    }
+
+private:
     const CodedScript& script_;
     const CodedTrack& track_;
     std::size_t at_;
@@ -187,8 +193,30 @@ bool totals_agree(const std::vector<double>& totals) {
     return false;
 }
 
+// An action's stated duration (notation 2), in frames: the first
+// quantitative track's total, or its own, which must then agree with the
+// tracks' as E080 wants (within the tolerance).
+std::optional<double> stated_frames(const CodedScript& s, const CodedAction& a, const std::vector<double>& totals,
+                                    std::size_t at) {
+    switch (a.duration) {
+        case StatedDuration::none: return std::nullopt;
+        case StatedDuration::of_tracks: return totals.front();
+        case StatedDuration::coded: break;
+    }
+    bool raw = !s.steps.time && a.frames_precision == raw_precision;
+    Grid g = s.steps.time ? grid_for_step(*s.steps.time) : decimal_grid(raw ? 0 : a.frames_precision);
+    double f = TrackValues::number(a.frames, raw, g);
+    if (const char* problem = TrackValues::frames_problem(f, s.rate))
+        throw Failure{at, fmt::format("action '{}': duration {}", a.name, problem)};
+    if (!totals.empty() && !(std::fabs(f - totals.front()) <= duration_tolerance))
+        throw Failure{at, fmt::format("the duration of action '{}' is {} frames, but its tracks last {}", a.name, f,
+                                      totals.front())};
+    return f;
+}
+
 checked::Script to_script(const CodedScript& s, std::size_t payload_at) {
     checked::Script out;
+    out.version = s.notation;
     out.rate = s.rate;
     out.skeleton = s.skeleton;
     out.meta = s.meta;
@@ -224,6 +252,7 @@ checked::Script to_script(const CodedScript& s, std::size_t payload_at) {
         }
         if (!totals_agree(totals) || !totals_agree(reread_totals))
             throw Failure{action_end, fmt::format("the tracks of action '{}' do not last alike", a.name)};
+        action.frames = stated_frames(s, a, totals, payload_at + a.end_offset);
         out.actions.push_back(std::move(action));
     }
     return out;
@@ -240,6 +269,14 @@ checked::Script read(std::span<const std::uint8_t> bytes, const DecodeOptions& o
     std::uint8_t flags = r.u8("header");
     if (flags & ~known_flags) throw Failure{5, fmt::format("unknown flags 0x{:02x}", flags)};
     CodedScript s;
+    if (flags & flag_notation) {
+        std::uint8_t notation = r.u8("header");
+        if (notation == 1)
+            throw Failure{6, "notation version 1 is stored without the notation flag"};
+        if (notation < 1 || notation > max_notation)
+            throw Failure{6, fmt::format("unsupported notation version {} (this hal reads versions 1 and 2)", notation)};
+        s.notation = notation;
+    }
     std::size_t at = r.offset();
     s.rate = r.f64("header");
     if (!(s.rate >= DBL_MIN && s.rate <= max_rate)) throw Failure{at, "frame rate must be above 0 and at most 1e6"};

@@ -1,9 +1,11 @@
 // .halb bytes -> checked script, validating everything: magic, version,
-// flags, every count against the bytes left and the limits of format.hpp,
+// flags, the notation byte, every count against the bytes left and the limits of format.hpp,
 // every string (identifiers where the notation wants them, no line breaks,
 // known channels, no duplicates), the payload's structure, every value's
-// range and sign, the tracks' common duration, and the CRC-32. Whatever it
-// returns passes the checker once written as text (write_script).
+// range and sign, the tracks' common duration, stated durations against the
+// tracks, and the CRC-32. Whatever it returns passes the checker once written
+// as text (write_script); holds have a displacement of 0 and every
+// transition is allowed (the format cannot say otherwise).
 #pragma once
 
 #include <cstddef>

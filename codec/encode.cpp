@@ -58,6 +58,10 @@ void quantize_values(const checked::Track& t, const Grid& g, CodedTrack& out) {
     out.initial = q;
     for (const checked::Atom& a : t.atoms) {
         border += a.displacement;
+        if (is_hold(a.kineteme)) {  // a hold stays a hold: its border is the one before it
+            out.displacements.push_back(0);
+            continue;
+        }
         std::int64_t next = nearest(border);
         int sign = velocity_sign(a.kineteme);
         if (sign > 0 && next <= q) next = q + 1;
@@ -88,8 +92,36 @@ void quantize_times(const checked::Track& t, const Grid& g, std::int64_t total, 
     }
 }
 
+bool has_hold(const checked::Track& t) { return std::find(t.word.begin(), t.word.end(), Kineteme::H) != t.word.end(); }
+
+// An action's stated duration (notation 2): the first quantitative track's
+// total when it is that (lossless) or when the durations are lossy (the
+// quantized tracks last the action's total on the grid); otherwise coded.
+void layout_duration(const checked::Action& action, const std::optional<Grid>& time_grid, CodedAction& out) {
+    if (!action.frames) return;
+    double frames = *action.frames;
+    auto timed = std::find_if(action.tracks.begin(), action.tracks.end(),
+                              [](const checked::Track& t) { return t.form == TrackForm::quantitative; });
+    if (timed != action.tracks.end() && (time_grid || frames == timed->total_frames())) {
+        out.duration = StatedDuration::of_tracks;
+        return;
+    }
+    out.duration = StatedDuration::coded;
+    if (time_grid) {  // a pose: the nearest step, at least one
+        std::optional<std::int64_t> q = time_grid->nearest(frames);
+        if (!q) throw Failure{fmt::format("time step {:g} too fine", time_grid->step)};
+        out.frames = std::max<std::int64_t>(*q, 1);
+        return;
+    }
+    out.frames_precision = precision_of(std::vector<double>{frames});
+    out.frames = out.frames_precision == raw_precision ? bits_of(frames) : exact_steps(decimal_grid(out.frames_precision), frames);
+}
+
 CodedScript layout_of(const checked::Script& script, const Steps& steps) {
     CodedScript out;
+    if (script.version != 1 && script.version != max_notation)
+        throw Failure{fmt::format("notation version {} cannot be stored", script.version)};
+    out.notation = script.version;
     out.rate = script.rate;
     out.steps = steps;
     out.skeleton = script.skeleton;
@@ -103,9 +135,15 @@ CodedScript layout_of(const checked::Script& script, const Steps& steps) {
     std::optional<Grid> time_grid;
     if (steps.time) time_grid = grid_for_step(*steps.time);
     for (const checked::Action& action : script.actions) {
+        if (!action.is_flat())
+            throw Failure{fmt::format("action '{}' plays other actions: the codec stores flat scripts", action.name)};
+        if (out.notation == 1 && action.frames)
+            throw Failure{fmt::format("action '{}' states its duration: that needs notation version 2", action.name)};
         CodedAction coded{action.name, {}};
         std::optional<std::int64_t> total_steps;  // lossy time: the action's total on the grid
         for (const checked::Track& t : action.tracks) {
+            if (out.notation == 1 && has_hold(t))
+                throw Failure{fmt::format("track {} holds (H): that needs notation version 2", track_name(t))};
             CodedTrack c;
             c.joint = index(joints, out.joints, t.joint);
             c.channel = index(channels, out.channels, t.channel);
@@ -160,6 +198,7 @@ CodedScript layout_of(const checked::Script& script, const Steps& steps) {
             }
             coded.tracks.push_back(std::move(c));
         }
+        layout_duration(action, time_grid, coded);
         out.actions.push_back(std::move(coded));
     }
     return out;
@@ -199,7 +238,8 @@ std::vector<std::uint8_t> serialize(const CodedScript& s) {
     b.u8(format_version);
     b.u8(static_cast<std::uint8_t>((s.steps.rotation ? flag_rotation_step : 0) |
                                    (s.steps.translation ? flag_translation_step : 0) |
-                                   (s.steps.time ? flag_time_step : 0)));
+                                   (s.steps.time ? flag_time_step : 0) | (s.notation != 1 ? flag_notation : 0)));
+    if (s.notation != 1) b.u8(static_cast<std::uint8_t>(s.notation));
     b.f64(s.rate);
     for (const std::optional<double>& step : {s.steps.rotation, s.steps.translation, s.steps.time})
         if (step) b.f64(*step);
@@ -231,7 +271,7 @@ bool same_script(const checked::Script& a, const checked::Script& b) {
         return false;
     for (std::size_t i = 0; i < a.actions.size(); ++i) {
         const checked::Action &x = a.actions[i], &y = b.actions[i];
-        if (x.name != y.name || x.tracks.size() != y.tracks.size()) return false;
+        if (x.name != y.name || x.frames != y.frames || x.tracks.size() != y.tracks.size()) return false;
         for (std::size_t j = 0; j < x.tracks.size(); ++j) {
             const checked::Track &s = x.tracks[j], &t = y.tracks[j];
             if (s.joint != t.joint || s.channel != t.channel || s.kind != t.kind || s.form != t.form ||

@@ -17,7 +17,13 @@
 // least one step, no atom is pushed. Durations likewise on the border times,
 // each atom at least one step, and the track's end on the action's total
 // rounded to the time grid (the first quantitative track's total), so every
-// track of an action keeps the same total.
+// track of an action keeps the same total. Holds stay holds (displacement 0,
+// their border the one before them) and their durations are quantized like
+// the others; a stated duration becomes the quantized tracks' total, or, for
+// a pose, the nearest step (at least one).
+//
+// Notation 2 (script.version 2): holds and stated durations are stored, and
+// the version; a notation-1 script is written exactly as before notation 2.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +47,8 @@ struct EncodeResult {
 };
 
 // Contract: `script` is valid (what check() returns, or built to its rules).
+// An action that plays others (layers), a notation-1 script with holds or a
+// stated duration, and a version other than 1 or 2 are refused with an error.
 EncodeResult encode(const checked::Script& script, const EncodeOptions& options = {});
 
 // True when the two scripts hold the same values (doubles compared with ==).

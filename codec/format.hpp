@@ -2,7 +2,7 @@
 // Little-endian; "varint" is unsigned LEB128 in its shortest form; a string
 // is a varint length and that many bytes.
 //
-//   magic "HALB" | version u8 = 1 | flags u8 | rate f64
+//   magic "HALB" | version u8 = 1 | flags u8 | notation u8 = 2 (flag 16) | rate f64
 //   | rotation step f64 (flag 1) | translation step f64 (flag 2) | time step f64 (flag 4)
 //   | actions varint | tracks varint | kinetemes varint | names bytes varint | payload bytes varint
 //   | names: skeleton string | meta count varint, (key string, value string) each
@@ -12,6 +12,12 @@
 //
 // A step present means that quantity is lossy on that grid (grid.hpp); absent,
 // it is lossless (each track carries its own decimal precision, or raw doubles).
+//
+// The notation flag (16) marks a script of notation version 2 (`hal 2`): the
+// notation byte follows the flags, and the payload codes what notation 2 adds
+// to flat scripts (holds, H, and the actions' stated durations). Without it
+// the script is notation 1 and every byte is as it was before notation 2, so
+// the files written before it decode as they did. Flag 8 stays unused.
 #pragma once
 
 #include <array>
@@ -26,8 +32,12 @@ enum Flag : std::uint8_t {
     flag_rotation_step = 1,
     flag_translation_step = 2,
     flag_time_step = 4,
+    flag_notation = 16,  // a notation byte follows the flags; absent: notation 1
 };
-inline constexpr std::uint8_t known_flags = flag_rotation_step | flag_translation_step | flag_time_step;
+inline constexpr std::uint8_t known_flags = flag_rotation_step | flag_translation_step | flag_time_step | flag_notation;
+
+// The notation versions a file can hold: 1 (no notation byte) and 2.
+inline constexpr int max_notation = 2;
 
 // Limits the decoder enforces before it allocates anything. One binary
 // decision of the range coder costs at least 0.022 bits (range_coder.hpp), so

@@ -32,13 +32,21 @@ struct CodedTrack {
     std::int64_t initial = 0;   // steps, or a raw double's bits (constant and quantitative)
     std::vector<Kineteme> word;  // the kinetemes (qualitative: the word; quantitative: of the atoms)
     std::vector<std::int64_t> durations;      // steps >= 1, or raw bits
-    std::vector<std::int64_t> displacements;  // |steps| >= 1 signed as the kineteme, or raw bits
+    std::vector<std::int64_t> displacements;  // |steps| >= 1 signed as the kineteme, or raw bits; 0 for a hold (not coded)
     std::size_t end_offset = 0;  // decoding: the coder's read position after this track (for errors)
 };
+
+// An action's stated duration (notation 2): none, the total of its first
+// quantitative track (nothing more is coded), or coded on its own.
+enum class StatedDuration { none, of_tracks, coded };
 
 struct CodedAction {
     std::string name;
     std::vector<CodedTrack> tracks;
+    StatedDuration duration = StatedDuration::none;
+    int frames_precision = 0;  // coded, lossless durations: 0..9 decimals or raw
+    std::int64_t frames = 0;   // coded: steps >= 1, or a raw double's bits
+    std::size_t end_offset = 0;  // decoding: the coder's read position after the action (for errors)
 };
 
 // The lossy grids (a step given for that quantity), or lossless (nullopt).
@@ -47,6 +55,7 @@ struct Steps {
 };
 
 struct CodedScript {
+    int notation = 1;  // the script's version: 2 codes holds and stated durations
     double rate = 0;
     Steps steps;
     std::string skeleton;

@@ -32,8 +32,18 @@ struct Model {
     std::array<std::array<SymbolModel, 2>, 2> first{};    // [qualitative][kind]
     // [from Y][kind][previous choice at this track: none, turn, inflection]
     std::array<std::array<std::array<Probability, 3>, 2>, 2> transition{};
-    std::array<std::array<std::array<UIntModel, duration_buckets>, 2>, 4> duration;
-    std::array<std::array<std::array<UIntModel, displacement_buckets>, 2>, 4> displacement;
+    std::array<std::array<std::array<UIntModel, duration_buckets>, 2>, 5> duration;  // by kineteme, H last
+    std::array<std::array<std::array<UIntModel, displacement_buckets>, 2>, 4> displacement;  // (a hold has none)
+    // notation 2
+    Probability holds;                                    // the script has holds
+    std::array<std::array<Probability, 2>, 2> first_hold{};  // [qualitative][kind]
+    // after G or Y, "it stops": [from Y][kind][a hold earlier in this track]
+    std::array<std::array<std::array<Probability, 2>, 2>, 2> stop{};
+    // after H, "it rises" (B, else R): [kind][before the hold: none, G, Y]
+    std::array<std::array<Probability, 3>, 2> resume{};
+    Probability stated, stated_of_tracks;
+    SymbolModel frames_precision{};
+    UIntModel frames;
 };
 
 int bucket(std::uint64_t previous, int buckets) {
@@ -93,12 +103,57 @@ private:
     RangeDecoder coder_;
 };
 
+// An action's stated duration (notation 2), after its tracks: whether there
+// is one; with quantitative tracks, whether it is the first one's total;
+// otherwise its frames as a duration of a track is coded (precision when
+// lossless, steps minus 1 or a raw double).
+template <class Io>
+void code_duration(Io& io, Model& m, const CodedScript& script, CodedAction& action) {
+    bool stated = action.duration != StatedDuration::none;
+    io.bit(m.stated, stated);
+    if (!stated) {
+        action.duration = StatedDuration::none;
+    } else {
+        bool timed = std::any_of(action.tracks.begin(), action.tracks.end(),
+                                 [](const CodedTrack& t) { return t.form == TrackForm::quantitative; });
+        bool of_tracks = timed && action.duration == StatedDuration::of_tracks;
+        if (timed) io.bit(m.stated_of_tracks, of_tracks);
+        action.duration = of_tracks ? StatedDuration::of_tracks : StatedDuration::coded;
+        if (!of_tracks) {
+            bool time_lossy = script.steps.time.has_value();
+            if (!time_lossy) {
+                unsigned p = static_cast<unsigned>(action.frames_precision);
+                io.symbol(m.frames_precision, 4, p);
+                io.require(p <= raw_precision, "bad duration precision");
+                action.frames_precision = static_cast<int>(p);
+            }
+            if (!time_lossy && action.frames_precision == raw_precision) {
+                io.raw(action.frames);
+            } else {
+                std::uint64_t u = static_cast<std::uint64_t>(action.frames) - (Io::decoding ? 0 : 1);
+                io.uint(m.frames, u);
+                io.require(u < static_cast<std::uint64_t>(max_duration_steps), "duration too large");
+                action.frames = static_cast<std::int64_t>(u + 1);
+            }
+        }
+    }
+    if constexpr (Io::decoding) action.end_offset = io.consumed();
+}
+
 // Codes (Writer) or decodes (Reader) every track: one function for both
 // directions, so the two cannot disagree on the order or the contexts.
 template <class Io>
 void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
     auto model = std::make_unique<Model>();
     Model& m = *model;
+    bool notation_2 = script.notation >= 2;
+    // notation 2: one decision says whether any track holds; without holds
+    // the kinetemes are coded exactly as in notation 1
+    bool holds = false;
+    if (!Io::decoding)
+        for (const CodedAction& a : script.actions)
+            for (const CodedTrack& t : a.tracks) holds |= std::find(t.word.begin(), t.word.end(), Kineteme::H) != t.word.end();
+    if (notation_2) io.bit(m.holds, holds);
     std::uint32_t joints_used = 0;
     std::vector<bool> channel_used(script.channels.size(), false);
     bool any_track = false;
@@ -167,10 +222,20 @@ void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
                 continue;
             }
 
+            bool qualitative = t.form == TrackForm::qualitative;
+            bool held = false;  // a hold earlier in this track
             auto next_kineteme = [&](std::size_t i, int& last_choice) {
                 if (i == 0) {
+                    if (holds) {
+                        bool hold = t.word[0] == Kineteme::H;
+                        io.bit(m.first_hold[qualitative][k], hold);
+                        if (hold) {
+                            t.word[0] = Kineteme::H, held = true;
+                            return;
+                        }
+                    }
                     unsigned first = static_cast<unsigned>(t.word[0]);
-                    io.symbol(m.first[t.form == TrackForm::qualitative][k], 2, first);
+                    io.symbol(m.first[qualitative][k], 2, first);
                     t.word[0] = static_cast<Kineteme>(first);
                     return;
                 }
@@ -178,6 +243,21 @@ void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
                 if (from == Kineteme::B || from == Kineteme::R) {  // one successor only
                     t.word[i] = from == Kineteme::B ? Kineteme::G : Kineteme::Y;
                     return;
+                }
+                if (from == Kineteme::H) {  // motion from rest speeds up: B or R
+                    int before = i < 2 ? 0 : t.word[i - 2] == Kineteme::G ? 1 : 2;
+                    bool rises = t.word[i] == Kineteme::B;
+                    io.bit(m.resume[k][before], rises);
+                    t.word[i] = rises ? Kineteme::B : Kineteme::R;
+                    return;
+                }
+                if (holds) {  // after G or Y the curve may come to rest
+                    bool hold = t.word[i] == Kineteme::H;
+                    io.bit(m.stop[from == Kineteme::Y][k][held], hold);
+                    if (hold) {
+                        t.word[i] = Kineteme::H, held = true;
+                        return;
+                    }
                 }
                 // after G: R (a maximum, "turn") or B (an inflection); after Y: B (a minimum) or R
                 Kineteme turn = from == Kineteme::G ? Kineteme::R : Kineteme::B;
@@ -187,7 +267,7 @@ void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
                 t.word[i] = inflection ? (from == Kineteme::G ? Kineteme::B : Kineteme::R) : turn;
             };
 
-            if (t.form == TrackForm::qualitative) {
+            if (qualitative) {
                 std::uint64_t n = t.word.size() - (Io::decoding ? 0 : 1);
                 if (Io::decoding) {
                     io.uint(m.word_length, n);
@@ -262,7 +342,9 @@ void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
                     t.durations[i] = static_cast<std::int64_t>(u);
                     previous_duration = u;
                 }
-                if (raw_values) {
+                if (t.word[i] == Kineteme::H) {  // a hold: no displacement at all
+                    t.displacements[i] = 0;
+                } else if (raw_values) {
                     io.raw(t.displacements[i]);
                 } else {
                     std::int64_t d = t.displacements[i];
@@ -278,6 +360,7 @@ void code_tracks(Io& io, CodedScript& script, std::uint64_t& kinetemes_left) {
             if (!raw_times) totals[grid_key] = Io::decoding ? sum : total;
             if constexpr (Io::decoding) t.end_offset = io.consumed();
         }
+        if (notation_2) code_duration(io, m, script, action);
     }
     io.require(joints_used == script.joints.size(), "the joint table holds a name no track uses");
     io.require(std::all_of(channel_used.begin(), channel_used.end(), [](bool b) { return b; }),

@@ -6,7 +6,11 @@
 //
 // Kinetemes: a track's first kineteme is 2 bits; after B the next can only be
 // G and after R only Y (no bit at all), after G it is B or R and after Y it is
-// R or B: one adaptive bit. Durations and displacement magnitudes are
+// R or B: one adaptive bit. Notation 2 (script.notation 2): one bit says
+// whether the script has holds; if so, one bit before the first kineteme and
+// one after each G or Y say "a hold", and after a hold one bit says B or R. A
+// hold has no displacement coded. After each action's tracks, its stated
+// duration: none, the first quantitative track's total, or coded. Durations and displacement magnitudes are
 // adaptive Exp-Golomb (binarization.hpp) in contexts chosen by the kineteme,
 // the channel kind and the magnitude of the track's previous atom; the sign
 // of a displacement is the kineteme's. A track whose durations add up to the

@@ -36,6 +36,41 @@ bool may_precede(Kineteme last, std::optional<Kineteme> to) {
     return to ? may_follow(last, *to) : (is_hold(last) || may_follow(last, Kineteme::H));
 }
 
+// To 12 significant digits.
+double significant(double v) {
+    if (v == 0) return v;
+    double scale = std::pow(10.0, 11 - std::floor(std::log10(std::fabs(v))));
+    double r = std::round(v * scale) / scale;
+    return r == 0 ? v : r;
+}
+
+// Displacements to a thousandth of the channel's unit, where that keeps them
+// clear of zero, so that a bridge reads as written by hand; the largest atom
+// takes what rounding left over, so that the sum stays `d` (to rounding).
+void round_for_reading(std::vector<checked::Atom>& atoms, double d) {
+    std::size_t largest = atoms.size();
+    for (std::size_t i = 0; i < atoms.size(); ++i)
+        if (!is_hold(atoms[i].kineteme) &&
+            (largest == atoms.size() || std::fabs(atoms[i].displacement) > std::fabs(atoms[largest].displacement)))
+            largest = i;
+    if (largest == atoms.size()) return;
+    const std::vector<checked::Atom> exact = atoms;
+    double rest = d;
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+        if (i == largest || is_hold(atoms[i].kineteme)) continue;
+        double rounded = std::round(atoms[i].displacement * 1000) / 1000;
+        if (std::fabs(rounded) >= 0.002) atoms[i].displacement = rounded;
+        rest -= atoms[i].displacement;
+    }
+    // The 12-digit form only where it removes the subtractions' rounding
+    // noise: rounding a value of more digits would move the sum off d (by
+    // up to 5e-12 of it).
+    double last = significant(rest);
+    if (std::fabs(last - rest) > 1e-13 * std::max(std::fabs(d), std::fabs(rest))) last = rest;
+    if (last != 0 && (last > 0) == (velocity_sign(atoms[largest].kineteme) > 0)) atoms[largest].displacement = last;
+    else atoms = exact;
+}
+
 }  // namespace
 
 std::string bridge_word(std::optional<Kineteme> from, std::optional<Kineteme> to) {
@@ -96,6 +131,7 @@ std::vector<checked::Atom> bridge(const EndState& from, const EndState& to, doub
         else fr = d / rising;
     }
     for (checked::Atom& a : atoms) a.displacement *= velocity_sign(a.kineteme) > 0 ? fr : ff;
+    round_for_reading(atoms, d);
     return atoms;
 }
 

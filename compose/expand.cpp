@@ -19,14 +19,18 @@ std::string arrow(std::optional<Kineteme> a, std::optional<Kineteme> b) {
     return letter(a) + "\u2192" + letter(b);
 }
 
-std::string with_bridge(std::optional<Kineteme> a, std::optional<Kineteme> b) {
+// The kinetemes that make a->b legal; at a join (`loop` false) a transition
+// part would do too, at a loop's border (the part's end to its start) not.
+std::string with_bridge(std::optional<Kineteme> a, std::optional<Kineteme> b, bool loop = false) {
     std::string word = bridge_word(a, b);
     auto letter = [](std::optional<Kineteme> k) { return k ? std::string(1, to_char(*k)) : std::string("H"); };
     std::string path = letter(a);
     for (char c : word) path += std::string("\u2192") + c;
     path += "\u2192" + letter(b);
-    return fmt::format("put {} between them ({}), or play a transition ('then transition 0.3s') before it",
-                       word.size() == 1 ? std::string(1, word[0]) : "'" + word + "'", path);
+    std::string letters = word.size() == 1 ? std::string(1, word[0]) : "'" + word + "'";
+    if (loop) return fmt::format("put {} between its end and its start ({})", letters, path);
+    return fmt::format("put {} between them ({}), or play a transition ('then transition 0.3s') before it", letters,
+                       path);
 }
 
 std::size_t atom_count(const Part& p) {
@@ -96,6 +100,15 @@ private:
         Part own = part_of(action);
         if (own.frames) own = scale_time(own, to_main(m, 1));
         if (action.is_flat()) return own;
+        bool words = false;
+        for (const checked::Track& t : action.tracks) {
+            if (t.form != checked::TrackForm::qualitative) continue;
+            error(m, "E070", t.span, fmt::format("track '{}' is qualitative: a word alone cannot be played", dof_name(t)))
+                .notes.push_back({"an action that plays parts plays its own tracks with them: give it atoms or a "
+                                  "constant value", std::nullopt});
+            words = true;
+        }
+        if (words) return std::nullopt;
 
         std::vector<Part> layers;
         std::vector<Span> layer_spans;
@@ -150,6 +163,11 @@ private:
         const Played* transition = nullptr;
         for (const Played& played : layer.parts) {
             if (played.kind == Played::Kind::transition) {
+                if (transition) {
+                    error(m, "E097", played.span, "a transition right after a transition")
+                        .notes.push_back({"play a part between them, or write them as one transition", std::nullopt});
+                    return std::nullopt;
+                }
                 transition = &played;
                 continue;
             }
@@ -165,7 +183,7 @@ private:
                 transition = nullptr;
             }
             acc = acc ? join(m, *acc, *next, *previous, played) : std::move(next);
-            if (!acc) return std::nullopt;
+            if (!acc || !small_enough(m, *acc, played)) return std::nullopt;
             previous = &played;
         }
         if (transition) {  // to the rest pose
@@ -177,6 +195,16 @@ private:
             acc = join(m, *acc, bridge_part(&*acc, nullptr, to_main(m, transition->frames)), *previous, *transition);
         }
         return acc;
+    }
+
+    // E079 once a layer holds more atoms than an expansion may.
+    bool small_enough(std::size_t m, const Part& p, const Played& played) {
+        std::size_t atoms = atom_count(p);
+        if (atoms <= max_expanded_atoms) return true;
+        error(m, "E079", played.span,
+              fmt::format("the layer holds {} atoms once {} is played; at most {} are expanded", atoms, label(played),
+                          max_expanded_atoms));
+        return false;
     }
 
     bool timed(std::size_t m, const Part& p, const Played& played) {
@@ -219,8 +247,11 @@ private:
                 }
                 case Problem::Kind::cannot_hold: {
                     Diagnostic& d = error(m, "E092", after.span,
-                                          fmt::format("{} is still moving ({}) at the end of {}, and {} does not "
-                                                      "mention it", p.dof, to_char(*p.left), prev, next));
+                                          after.kind == Played::Kind::hold
+                                              ? fmt::format("{} is still moving ({}) at the end of {}: the hold "
+                                                            "cannot hold it", p.dof, to_char(*p.left), prev)
+                                              : fmt::format("{} is still moving ({}) at the end of {}, and {} does "
+                                                            "not mention it", p.dof, to_char(*p.left), prev, next));
                     d.notes.push_back(note(m, fmt::format("{} ends it with {}", prev, to_char(*p.left)), before.span));
                     d.notes.push_back({fmt::format("a DOF a part does not mention keeps its value, so it must come to rest "
                                                    "first: end it with G or Y ({}\u2192{}\u2192H), or play a transition",
@@ -349,7 +380,7 @@ private:
                     auto count = static_cast<std::size_t>(modifier.value);
                     if (static_cast<double>(atom_count(p)) * modifier.value > static_cast<double>(max_expanded_atoms)) {
                         error(m, "E079", modifier.span,
-                              fmt::format("repeat {:g} would make {:g} atoms; at most {} are expanded", modifier.value,
+                              fmt::format("repeat {:.0f} would make {:.0f} atoms; at most {} are expanded", modifier.value,
                                           static_cast<double>(atom_count(p)) * modifier.value, max_expanded_atoms));
                         return std::nullopt;
                     }
@@ -414,7 +445,7 @@ private:
             d.notes.push_back({p.kind == Problem::Kind::loop_open
                                    ? fmt::format("'{}' plays the part again from its end: every DOF must end where it "
                                                  "starts", keyword)
-                                   : with_bridge(p.left, p.right),
+                                   : with_bridge(p.left, p.right, true),
                                std::nullopt});
         }
     }
@@ -440,6 +471,7 @@ int version_needed(const checked::Action& action) {
 std::optional<checked::Script> expand(const Program& program, std::string_view name, const SkeletonFacts& facts,
                                       Diagnostics& diagnostics) {
     const checked::Script& main = *program.main().script;
+    if (main.actions.empty()) return std::nullopt;  // nothing to expand (a header alone checks)
     std::size_t index = 0;
     if (!name.empty()) {
         auto it = std::find_if(main.actions.begin(), main.actions.end(), [&](const auto& a) { return a.name == name; });

@@ -39,9 +39,7 @@ struct Problem {
         cannot_hold,      // the DOF moves at a part's end, and the next part does not mention it
         cannot_start,     // the DOF rests before a part that starts it decelerating (G or Y)
         loop_open,        // repeat / phase: the DOF ends elsewhere than it starts
-        no_time,          // the part is a timeless pose
         not_in_part,      // amplitude names a DOF the part does not have (dof)
-        phase_too_late,   // phase offset (left_value) is not before the part's end (right_value)
         no_mirror,        // mirror has no rule for the DOF (why)
         layer_overlap,    // the DOF is in two layers (left_index, right_index)
         layer_duration,   // layers last differently (left_value, right_value frames of layers left_index, right_index)

@@ -101,11 +101,15 @@ private:
             }
             if (!same_skeleton(m, target)) {
                 std::optional<fs::path> theirs = declared_skeleton(*program_.modules[target]);
+                std::optional<fs::path> ours = declared_skeleton(*program_.modules[m]);
                 error(m, "E087", import.span,
-                      fmt::format("cannot import '{}': it declares skeleton '{}', not this script's", import.path,
-                                  program_.modules[target]->script->skeleton))
-                    .notes.push_back({fmt::format("both scripts must move one skeleton (it names {})",
-                                                  theirs ? theirs->string() : std::string("none")),
+                      fmt::format("cannot import '{}': it declares skeleton '{}', {}", import.path,
+                                  program_.modules[target]->script->skeleton,
+                                  ours ? "not this script's" : "and this script none"))
+                    .notes.push_back({fmt::format("both scripts must move one skeleton: it names '{}'{}",
+                                                  theirs->lexically_normal().generic_string(),
+                                                  ours ? ", this script '" + ours->lexically_normal().generic_string() + "'"
+                                                       : std::string()),
                                       std::nullopt});
                 failed = true;
                 continue;

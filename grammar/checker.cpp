@@ -134,7 +134,7 @@ private:
     bool version_2(Span where, std::string_view what) {
         if (version_ != 1) return true;
         diag_.error("E021", where, fmt::format("{} needs notation version 2", what))
-            .notes.push_back({"write 'hal 2' on the first line: version 2 reads every version 1 script alike",
+            .notes.push_back({"change the 'hal 1' line to 'hal 2': version 2 reads every version 1 script alike",
                               std::nullopt});
         return false;
     }
@@ -207,7 +207,8 @@ private:
             }
             if (auto* p = std::get_if<ast::PlayLine>(&item)) {
                 any_play = true;
-                if (version_2(span(p->keyword), fmt::format("'{}'", p->keyword))) play(*p, result);
+                if (version_2(span(p->keyword), fmt::format("'{}'", p->keyword)))
+                    play(*p, result, a.unparsed_lines > 0);
                 continue;
             }
             auto* t = std::get_if<ast::Track>(&item);
@@ -245,13 +246,19 @@ private:
 
     // ---- played parts -----------------------------------------------------
 
-    void play(const ast::PlayLine& line, checked::Action& action) {
+    // `unparsed`: a line of the action did not parse (it may have been the
+    // 'play' line a 'then' continues: no E082 then).
+    void play(const ast::PlayLine& line, checked::Action& action, bool unparsed) {
         if (line.keyword == "then" && action.layers.empty()) {
+            if (unparsed) return;
             diag_.error("E082", span(line.keyword), "'then' without a 'play' line above it")
                 .notes.push_back({"a layer starts with 'play PART'; 'then PART' plays the next part after it",
                                   std::nullopt});
             return;
         }
+        // A 'play' line opens its layer even when it has errors, so its
+        // 'then' lines cause no second error.
+        if (line.keyword == "play") action.layers.emplace_back();
         checked::Played part;
         part.span = span(line.name);
         if (!line.duration.number.empty()) {
@@ -266,8 +273,12 @@ private:
             if (this->modifier(m, modifier)) part.modifiers.push_back(std::move(modifier));
             else ok = false;
         }
+        if (ok && part.kind == checked::Played::Kind::transition && !line.modifiers.empty()) {
+            diag_.error("E084", span(line.modifiers.front().keyword), "a transition takes no modifiers")
+                .notes.push_back({"its duration is all it takes: 'then transition 0.4s'", std::nullopt});
+            ok = false;
+        }
         if (!ok) return;
-        if (line.keyword == "play") action.layers.emplace_back();
         action.layers.back().parts.push_back(std::move(part));
     }
 
@@ -454,7 +465,8 @@ private:
                 return k;
             }
         diag_.error("E040", span(text), fmt::format("unknown kineteme '{}'", text))
-            .notes.push_back({"kinetemes are B (velocity +, acceleration +), G (+, -), R (-, -) and Y (-, +)",
+            .notes.push_back({"kinetemes are B (velocity +, acceleration +), G (+, -), R (-, -), Y (-, +) "
+                              "and H (at rest)",
                               std::nullopt});
         return std::nullopt;
     }
@@ -483,8 +495,9 @@ private:
                 else
                     diag_.error("E043", where,
                                 fmt::format("repeated kineteme {}: adjacent atoms must differ", to_char(b)))
-                        .notes.push_back({fmt::format("merge the two into one {} atom, adding their durations "
-                                                      "and displacements", to_char(b)), std::nullopt});
+                        .notes.push_back({fmt::format("merge the two into one {} atom, adding their durations{}",
+                                                      to_char(b), is_hold(b) ? "" : " and displacements"),
+                                          std::nullopt});
                 return;
             case Transition::against_acceleration: {
                 bool rising = velocity_sign(a) > 0;

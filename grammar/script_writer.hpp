@@ -3,10 +3,13 @@
 // to the same values: numbers are written in their shortest form that
 // round-trips exactly, displacements with their sign, durations in frames
 // ("12f") when whole, and otherwise in seconds (then exact to rounding).
-// Flat scripts only (layers, imports and pairs are not written): holds as
-// "H 30f", a stated duration as a 'duration' line when the action has no
-// quantitative track (otherwise it is the tracks' own); the version line is
-// the script's.
+// Holds as "H 30f"; a stated duration as a 'duration' line; notation 2's
+// composition as written by hand: 'import' and 'pair' lines in the header,
+// and in an action its layers as 'play' (a layer's first part) and 'then'
+// lines, each part an action's name, 'transition TIME' or 'hold TIME', with
+// its modifiers in order ('repeat 3', 'mirror', 'phase 0.5' or 'phase 66f',
+// 'speed 0.75', 'duration 2s', 'amplitude 1.2 on lfemur.rx'), before the
+// action's own tracks. The version line is the script's.
 #pragma once
 
 #include <string>

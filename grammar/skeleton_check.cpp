@@ -24,11 +24,11 @@ const ast::SkeletonLine* skeleton_line(const ast::Script& script) {
 }
 
 void check_tracks_against(const ast::Script& script, const SourceFile& file, const SkeletonChannels& skeleton,
-                          Diagnostics& diagnostics) {
+                          Diagnostics& diagnostics, const std::string& skeleton_name) {
     std::vector<std::string> joint_names;
     for (const auto& [name, channels] : skeleton) joint_names.push_back(name);
     const ast::SkeletonLine* declared = skeleton_line(script);
-    std::string path = declared ? ast::unquote(declared->path) : std::string();
+    std::string path = !skeleton_name.empty() ? skeleton_name : declared ? ast::unquote(declared->path) : std::string();
     for (const ast::Item& item : script.items) {
         auto* action = std::get_if<ast::Action>(&item);
         if (!action) continue;

@@ -22,8 +22,11 @@ using SkeletonChannels = std::map<std::string, std::vector<std::string>, std::le
 // The `skeleton` line of a script, if it has one.
 const ast::SkeletonLine* skeleton_line(const ast::Script& script);
 
+// `skeleton_name` names the skeleton in messages; empty: the script's own
+// skeleton line (an imported script is checked against its importer's).
 void check_tracks_against(const ast::Script& script, const SourceFile& file,
-                          const SkeletonChannels& skeleton, Diagnostics& diagnostics);
+                          const SkeletonChannels& skeleton, Diagnostics& diagnostics,
+                          const std::string& skeleton_name = {});
 
 // E036 at the script's `skeleton` line: the file it names cannot be used.
 void skeleton_unusable(const ast::SkeletonLine& line, const SourceFile& file, const std::string& why,

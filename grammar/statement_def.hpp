@@ -91,7 +91,7 @@ x3::rule<class hold_letter_class, ast::Text> const hold_letter = "a hold (H)";
 x3::rule<class hold_atom_class, ast::Atom> const hold_atom = "a hold (e.g. H 30f)";
 x3::rule<class move_atom_class, ast::Atom> const move_atom = "an atom (e.g. G 14f +3.2)";
 auto const hold_letter_def = raw[lexeme[lit('H') >> !(alnum | '_')]][to_text];
-auto const hold_atom_def = hold_letter > duration >> -displacement;
+auto const hold_atom_def = (hold_letter > duration) >> -displacement;
 auto const move_atom_def = kineteme > duration > displacement;
 auto const atom_def = hold_atom | move_atom;
 auto const atom_list_def = *atom;
@@ -142,7 +142,7 @@ auto const modifier_keyword_def = raw[lexeme[alpha >> *(alnum | '_')]][to_text];
 auto const on_keyword_def = raw[lexeme[lit("on") >> !(alnum | '_')]][to_text];
 auto const modifier_def = modifier_keyword >> -value >> -on_keyword >> *track_name;
 auto const part_name_def = identifier;
-auto const play_line_def = keyword > part_name >> -duration >> *modifier;
+auto const play_line_def = (keyword > part_name) >> -duration >> *modifier;
 
 BOOST_SPIRIT_DEFINE(keyword, identifier, string_literal, closing_quote, number, unit, kineteme,
                     word, duration, displacement, value, rate_value, version_value, atom,

@@ -16,17 +16,25 @@ add_executable(hal_unit_tests
   unit/codec_fuzz_test.cpp
   unit/codec_test.cpp
   unit/compile_test.cpp
+  unit/compose_bridge_test.cpp
+  unit/compose_cycles_test.cpp
+  unit/compose_joins_test.cpp
+  unit/compose_mirror_test.cpp
+  unit/compose_part_test.cpp
+  unit/compose_property_test.cpp
   unit/compression_baselines_test.cpp
   unit/compiler_fuzz_test.cpp
   unit/conversion_test.cpp
   unit/curves_test.cpp
   unit/cyclic_word_test.cpp
+  unit/cycles_corpus_test.cpp
   unit/figures_test.cpp
   unit/fixpoint_test.cpp
   unit/forward_kinematics_test.cpp
   unit/fuzz_test.cpp
   unit/gait_cycle_test.cpp
   unit/gait_words_test.cpp
+  unit/holds_test.cpp
   unit/kineteme_test.cpp
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
@@ -53,7 +61,7 @@ add_executable(hal_unit_tests
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp
   unit/view_invariance_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
+target_link_libraries(hal_unit_tests PRIVATE hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
   hal_figures hal_metrics hal_measures GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"

@@ -130,6 +130,12 @@ hal_cli_test(roundtrip_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captur
   STDOUT "\nanalysis +cutoff 6 Hz, min swing 0.05, min speed swing 0.6\nmethod +smooth, ends rest\n")
 hal_cli_test(roundtrip_json_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --ends free
   STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":4,\"min_swing\":0,\"min_speed_swing\":0,")
+hal_cli_test(roundtrip_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 1 STATUS 0
+  STDOUT "\nanalysis +cutoff 4 Hz, min swing 0, min speed swing 0, holds below 1 deg/s\n")
+hal_cli_test(roundtrip_hold_speed_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 1 --format json
+  STATUS 0 STDOUT "\"min_speed_swing\":0,\"hold_speed\":1,")
+hal_cli_test(roundtrip_bad_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed -1 STATUS 2
+  STDERR "^hal: error: --hold-speed must be 0 or more\n$")
 hal_cli_test(roundtrip_bad_min_swing ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --min-swing -1 STATUS 2
   STDERR "^hal: error: --min-swing must be 0 or more\n$")
 hal_cli_test(roundtrip_bad_cutoff ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 0 STATUS 2
@@ -191,7 +197,7 @@ function(hal_analyze_steps name)
 endfunction()
 
 hal_cli_test(analyze_help ARGS analyze --help STATUS 0
-  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
+  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--hold-speed DEG/S +A DOF slower than this for at least --min-atom is at rest: a hold, H \\(notation 2\\).*0: no holds, a notation 1 script \\(default: 1\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
 hal_cli_test(analyze_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*analyze")
 hal_cli_test(analyze_bvh_stdout ARGS analyze ${swing} STATUS 0 STDERR "^$"
   STDOUT "^hal 1\nrate 120\nskeleton \"[^\"]*tests/cli/captures/swing.bvh\"\nmeta source \"${swing}\"\n.*\naction swing\n  Hips\\.Xposition .*\n  LeftKnee\\.Xrotation [^\n]*\\| [BGRY] .*\nend\n$")
@@ -208,6 +214,21 @@ hal_cli_test(analyze_output_to_folder ARGS analyze ${swing} -o scripts STATUS 0 
 hal_cli_test(analyze_never_overwrites_a_capture ARGS analyze ${swing} -o swing.bvh STATUS 2 COPY ${swing} swing.bvh
   STDERR "^hal: error: -o 'swing.bvh' names a capture: the script is a \\.hal file\n$" SAME swing.bvh ${swing})
 hal_cli_test(analyze_min_atom_seconds ARGS analyze ${swing} --min-atom 0.05s STATUS 0 STDOUT "50ms")
+# holds (docs/analyzer.md, "Holds"): captures/rest.bvh's knee rests, bends, rests, straightens and
+# rests; a script with holds is notation 2, --hold-speed 0 writes notation 1
+set(rest ${captures}/rest.bvh)
+hal_cli_test(analyze_holds ARGS analyze ${rest} STATUS 0 STDERR "^$"
+  STDOUT "^hal 2\nrate 120\n.*\nmeta analysis \"[^\n]*; holds: speed < 1 deg/s or 0\\.005 of height/s for >= 50ms; [^\n]*\"\n.*\n  LeftKnee\\.Xrotation +[-0-9.]+ \\| H +[0-9]+f +B [^\n]* G [^\n]* H [^\n]* R [^\n]* Y [^\n]* H +[0-9]+f\n")
+hal_cli_test(analyze_hold_speed ARGS analyze ${rest} --hold-speed 5 --dof LeftKnee.Xrotation STATUS 0
+  STDOUT "holds: speed < 5 deg/s or 0\\.025 of height/s.*\\| H +[0-9]+f +B [^\n]* G [^\n]* H [^\n]* R [^\n]* Y [^\n]* H +[0-9]+f\nend\n$")
+hal_cli_test(analyze_no_holds ARGS analyze ${rest} --hold-speed 0 STATUS 0 STDERR "^$"
+  STDOUT "^hal 1\n.*of peak speed; constant when .*\n  LeftKnee\\.Xrotation +[-0-9.]+ \\|( +[BGRY] +[0-9]+f +[-+][0-9.]+)+\n  LeftKnee\\.Yrotation")
+hal_cli_test(analyze_bad_hold_speed ARGS analyze ${rest} --hold-speed -1 STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --hold-speed must be 0 or more\n$")
+hal_cli_test(analyze_hold_speed_not_a_number ARGS analyze ${rest} --hold-speed fast STATUS 2 STDOUT "^$"
+  STDERR "--hold-speed")
+hal_analyze_steps(analyze_holds_pass_check MODE check INPUTS ${rest} OUTPUT rest.hal SKELETON ${rest})
+hal_analyze_steps(analyze_many_holds_pass_check MODE check INPUTS ${captures} OUTPUT out EXTRA --hold-speed 20)
 hal_analyze_steps(analyze_bvh_passes_check MODE check INPUTS ${swing} OUTPUT scripts/swing.hal SKELETON ${swing})
 hal_analyze_steps(analyze_amc_passes_check MODE check INPUTS ${captures}/amc/step.amc OUTPUT step.hal
   SKELETON ${captures}/amc/step.asf)
@@ -252,9 +273,9 @@ hal_cli_test(analyze_batch_same_stem ARGS analyze ${swing} swing.bvh -o out STAT
   STDERR "would both be written to 'out/swing\\.hal'" ABSENT out)
 # --jobs 1: the lines come in the order files finish, here the sorted order
 hal_cli_test(analyze_batch_folder ARGS analyze ${captures} -o out --jobs 1 STATUS 0 STDOUT "^$"
-  STDERR "^\\[1/3\\] [^\n]*amc/step\\.amc: [0-9]+ dofs, [0-9]+ atoms\n\\[2/3\\] [^\n]*sway\\.bvh: [0-9]+ dofs, [0-9]+ atoms\n\\[3/3\\] [^\n]*swing\\.bvh: 9 dofs, [0-9]+ atoms\nfiles      3 \\(3 succeeded, 0 failed\\)\ndofs       31\natoms      [0-9]+\nsamples    [0-9]+ \\(frames × dofs\\)\natom rate  [0-9.]+ atoms per second per dof\nwall time  [^\n]* s, [^\n]* files/s\n$"
-  EXISTS out/amc/step.hal out/sway.hal out/swing.hal)
-hal_cli_test(analyze_batch_quiet ARGS analyze ${captures} -o out --quiet STATUS 0 STDERR "^files      3 \\(3 succeeded")
+  STDERR "^\\[1/4\\] [^\n]*amc/step\\.amc: [0-9]+ dofs, [0-9]+ atoms\n\\[2/4\\] [^\n]*rest\\.bvh: 9 dofs, [0-9]+ atoms\n\\[3/4\\] [^\n]*sway\\.bvh: [0-9]+ dofs, [0-9]+ atoms\n\\[4/4\\] [^\n]*swing\\.bvh: 9 dofs, [0-9]+ atoms\nfiles      4 \\(4 succeeded, 0 failed\\)\ndofs       40\natoms      [0-9]+\nsamples    [0-9]+ \\(frames × dofs\\)\natom rate  [0-9.]+ atoms per second per dof\nwall time  [^\n]* s, [^\n]* files/s\n$"
+  EXISTS out/amc/step.hal out/rest.hal out/sway.hal out/swing.hal)
+hal_cli_test(analyze_batch_quiet ARGS analyze ${captures} -o out --quiet STATUS 0 STDERR "^files      4 \\(4 succeeded")
 hal_cli_test(analyze_batch_partial_failure ARGS analyze ${swing} ${src}/tests/formats/bvh_nan.bvh -o out --jobs 2
   STATUS 1 EXISTS out/swing.hal ABSENT out/bvh_nan.hal
   STDERR "\\[[12]/2\\] [^\n]*bvh_nan\\.bvh: failed: [^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n.*files      2 \\(1 succeeded, 1 failed\\)\n.*failed \\(1 of 1\\): [^\n]*bvh_nan\\.bvh\n[^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n 20 \\| ")
@@ -268,7 +289,30 @@ hal_cli_test(analyze_list_missing ARGS analyze --list missing.list -o out STATUS
 hal_analyze_steps(analyze_batch_passes_check MODE check INPUTS ${captures} OUTPUT out)
 hal_analyze_steps(analyze_jobs_same_bytes MODE jobs INPUTS ${swing} ${captures}/sway.bvh ${captures}/amc)
 
+# hal analyze --cycles: one cycle and its repetition (tests/cli/cycles: captures written by make_walk.py)
+set(cycles ${CMAKE_CURRENT_SOURCE_DIR}/cycles)
+hal_cli_test(analyze_cycles_help ARGS analyze --help STATUS 0
+  STDOUT "--cycles +A periodic capture \\(a walk\\) as one cycle and its repetition.*--cycle-dof DOF.*default: lfemur\\.rx.*--cycles needs at least two cycles")
+hal_cli_test(analyze_cycles ARGS analyze ${cycles}/walk.amc --cycles STATUS 0 STDERR "^$"
+  STDOUT "^hal 2\nrate 120\nskeleton \"[^\"]*tests/cli/cycles/walk\\.asf\"\nmeta source [^\n]*\nmeta analysis [^\n]*\nmeta cycles \"4 cycles between the minima of lfemur\\.rx \\(frames 30 150 270 390 510\\): 4 played as the representative, 0 written out; 4 of 10 DOFs cyclic, the others flat\"\n\naction walk\n  play lead_in\n  then cycle repeat 4\n  then tail\n  root\\.tx +=[^\n]*\n  root\\.tz +0 \\| B 599f [^\n]*\n.*\nend\n\naction lead_in\n  root\\.ty .*\nend\n\naction cycle\n  root\\.ty .*\n  lfemur\\.rx +-30 \\| B 30f +\\+25  G 30f +\\+25  R 30f +-25  Y 30f +-25\n.*\nend\n\naction tail\n.*\nend\n$")
+hal_analyze_steps(analyze_cycles_check_and_expand MODE expand INPUTS ${cycles}/walk.amc OUTPUT walk.hal EXTRA --cycles)
+hal_cli_test(analyze_cycles_other_dof ARGS analyze ${cycles}/walk.amc --cycles --cycle-dof lfemur.ry STATUS 0
+  STDOUT "\nmeta cycles \"4 cycles between the minima of lfemur\\.ry \\(frames 71 191 311 431 551\\): ")
+hal_cli_test(analyze_cycles_one_cycle ARGS analyze ${cycles}/short.amc --cycles -o short.hal STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: '[^']*short\\.amc': 2 minima of lfemur\\.rx: a repetition needs two cycles, three minima\n$"
+  ABSENT short.hal)
+hal_cli_test(analyze_cycles_no_hip ARGS analyze ${swing} --cycles -o swing.hal STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --cycle-dof: unknown joint 'lfemur' \\(name the DOF whose minima part the cycles, e\\.g\\. lThigh\\.Xrotation\\)\n$"
+  ABSENT swing.hal)
+hal_cli_test(analyze_cycle_dof_needs_cycles ARGS analyze ${cycles}/walk.amc --cycle-dof lfemur.ry STATUS 2
+  STDOUT "^$" STDERR "--cycle-dof requires --cycles")
+hal_cli_test(analyze_cycles_batch ARGS analyze ${cycles}/walk.amc ${cycles}/short.amc --cycles -o out -q STATUS 1
+  STDERR "^files      2 \\(1 succeeded, 1 failed\\).*failed \\(1 of 1\\): [^\n]*short\\.amc\nhal: error: [^\n]*2 minima of lfemur\\.rx"
+  EXISTS out/walk.hal ABSENT out/short.hal)
+
 if(EXISTS ${HAL_MOCAP_DIR}/MANIFEST.tsv)
+  hal_analyze_steps(analyze_corpus_cycles MODE expand INPUTS ${HAL_MOCAP_DIR}/cmu-amc/16/16_15.amc OUTPUT 16_15.hal
+    EXTRA --cycles)
   hal_cli_test(convert_corpus_amc ARGS convert ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc -o 16_01.bvh STATUS 0)
   hal_analyze_steps(analyze_corpus_amc_passes_check MODE check INPUTS ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc
     OUTPUT 16_01.hal SKELETON ${HAL_MOCAP_DIR}/cmu-amc/16/16.asf)
@@ -323,11 +367,19 @@ hal_cli_test(decode_missing ARGS decode missing.halb -o out.hal STATUS 2
 hal_cli_test(encode_needs_output ARGS encode ${codec}/tiny.hal STATUS 2 STDERR "--output is required")
 hal_cli_test(encode_bad_step ARGS encode ${codec}/tiny.hal -o out.halb --value-step 0 STATUS 2
   STDERR "--value-step" ABSENT out.halb)
-hal_cli_test(encode_lossy ARGS encode ${src}/examples/walk.hal -o walk.halb --value-step 2 --time-step 2 STATUS 0
-  STDERR "^$" EXISTS walk.halb)
+hal_cli_test(encode_lossy ARGS encode ${src}/examples/jump.hal -o jump.halb --value-step 2 --time-step 2 STATUS 0
+  STDERR "^$" EXISTS jump.halb)
 hal_cli_test(encode_lossy_too_coarse ARGS encode ${codec}/tiny.hal -o out.halb --time-step 30 STATUS 1
   STDERR "^hal: error: [^\n]*tiny\\.hal: track Head\\.Xrotation: time step 30 too coarse: 3 atoms in 1 steps\n$"
   ABSENT out.halb)
+# notation 2 (holds, stated durations): holds.hal is in canonical form, holds.halb its encoding,
+# bad_notation.halb the same with notation byte 3 (CRC recomputed)
+add_test(NAME cli.codec_holds_roundtrip
+  COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DIN=${codec}/holds.hal -DHALB=${codec}/holds.halb
+          -DWORKDIR=${work}/codec_holds_roundtrip -P ${codec}/holds_roundtrip.cmake)
+hal_cli_test(decode_bad_notation ARGS decode ${codec}/bad_notation.halb -o out.hal STATUS 1 STDOUT "^$"
+  STDERR "^[^\n]*bad_notation\\.halb: byte 6: error: unsupported notation version 3 \\(this hal reads versions 1 and 2\\)\n$"
+  ABSENT out.hal)
 
 # hal measure
 set(captures ${src}/tests/cli/captures)
@@ -404,3 +456,19 @@ hal_cli_test(measure_selectivity_figure ARGS measure selectivity ${captures}/swi
 hal_cli_test(measure_selectivity_figure_rates ARGS measure selectivity ${captures}/swing.bvh ${captures}/sway.bvh --whole
   --dof Hips.Xrotation --figure atoms.png STATUS 2 STDOUT "^$" STDERR "^hal: error: --figure: the performances have different frame rates\n$"
   ABSENT atoms.png)
+
+# hal expand: the flat script of a composed one; a composed script is not encoded
+hal_cli_test(expand_help ARGS expand --help STATUS 0 STDOUT "Print the flat script.*--action NAME.*Exit status: 0 success")
+hal_cli_test(expand_walk ARGS expand ${src}/examples/walk.hal STATUS 0 STDERR "^$"
+  STDOUT "^hal 1\nrate 120\nskeleton \"skeletons/humanoid.bvh\"\n.*\naction walk\n  LeftHip.Xrotation .*RightHip.Xrotation .*end\n$")
+hal_cli_test(expand_to_file ARGS expand ${src}/examples/squat.hal -o squat_flat.hal STATUS 0 STDOUT "^$" STDERR "^$"
+  EXISTS squat_flat.hal ABSENT squat_flat.hal.hal-tmp)
+hal_cli_test(expand_missing_action ARGS expand ${src}/examples/walk.hal --action run STATUS 2
+  STDERR "^hal: error: '[^']*walk\\.hal' has no action 'run' \\(it has walk, left_leg, posture\\)\n$")
+hal_cli_test(expand_bad_script ARGS expand ${src}/tests/lang/e041_b_to_y.hal -o out.hal STATUS 1
+  STDERR "error\\[E041\\].*hal: 1 error\n$" ABSENT out.hal)
+hal_cli_test(encode_composed ARGS encode ${src}/examples/walk.hal -o walk.halb STATUS 1
+  STDERR "^hal: error: [^\n]*walk\\.hal: action 'walk' plays other actions: the codec stores flat scripts \\(write one with 'hal expand'\\)\n$"
+  ABSENT walk.halb)
+hal_cli_test(compile_composed ARGS compile ${src}/examples/sequence.hal -o sequence.bvh STATUS 0 STDOUT "^$" STDERR "^$"
+  EXISTS sequence.bvh)

@@ -7,6 +7,10 @@
 #               the same files, byte for byte; each INPUT that is a file, analysed
 #               alone with -o, gives the same script as in the batch; and every
 #               script passes `hal check`.
+#   MODE=expand hal analyze INPUTS -o OUTPUT (a script), `hal check` of it, then
+#               `hal expand` of it to expanded.hal and `hal check` of that: both
+#               pass with no output, and the expansion is one flat action (one
+#               'action' line, no 'play' or 'then' line). With --cycles in EXTRA.
 #   EXTRA       more arguments for every `hal analyze`, a ;-list
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
@@ -91,6 +95,18 @@ elseif(MODE STREQUAL "jobs")
     endif()
   endforeach()
   check_scripts(${scripts})
+elseif(MODE STREQUAL "expand")
+  run_hal(0 analyze ${INPUTS} -o ${OUTPUT} ${EXTRA})
+  check_scripts(${WORKDIR}/${OUTPUT})
+  run_hal(0 expand ${WORKDIR}/${OUTPUT} -o ${WORKDIR}/expanded.hal)
+  check_scripts(${WORKDIR}/expanded.hal)
+  file(STRINGS ${WORKDIR}/expanded.hal actions REGEX "^action ")
+  file(STRINGS ${WORKDIR}/expanded.hal plays REGEX "^  (play|then) ")
+  list(LENGTH actions count)
+  if(NOT count EQUAL 1 OR plays)
+    file(READ ${WORKDIR}/expanded.hal text)
+    message(FATAL_ERROR "hal expand wrote ${count} actions and the lines '${plays}':\n${text}")
+  endif()
 else()
-  message(FATAL_ERROR "MODE must be check or jobs")
+  message(FATAL_ERROR "MODE must be check, jobs or expand")
 endif()

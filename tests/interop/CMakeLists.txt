@@ -128,7 +128,7 @@ interop_fk_test(humanoid ${CMAKE_SOURCE_DIR}/examples/skeletons/humanoid.bvh)
 # and our FK against Blender's on that file need interop_compiled.<name>. hal
 # writes the file whole or not at all, and a failed setup test keeps the tests
 # that need it from running, so no file of an earlier run can stand in.
-set(compiled_examples walk wave jump)
+set(compiled_examples walk wave jump squat sequence)
 set(compiled_methods smooth paper)
 set(compiled_corpus
   amc_16_15              cmu-amc/16/16_15.amc

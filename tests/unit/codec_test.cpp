@@ -225,14 +225,17 @@ TEST(Codec, SmallScriptHasThisExactEncoding) {
 TEST(Codec, ExamplesRoundTripExactly) {
     for (const auto& path : test::example_scripts()) {
         SCOPED_TRACE(path.string());
-        std::optional<checked::Script> s = test::checked_text(test::read_text(path));
-        ASSERT_TRUE(s);
+        std::optional<checked::Script> checked = test::checked_text(test::read_text(path));
+        ASSERT_TRUE(checked);
+        std::optional<checked::Script> s = test::flat_actions(*checked);  // the codec stores flat actions
+        if (!s) continue;
         Bytes b = encoded(*s);
         DecodeResult back = decode(b);
         ASSERT_TRUE(back.script) << back.error.message;
         EXPECT_TRUE(same_script(*back.script, *s));
         EXPECT_EQ(write_script(*back.script), write_script(*s));
-        EXPECT_LT(b.size(), write_script(*s).size() / 2);  // small scripts: names and meta weigh
+        // small scripts: names and meta weigh (a composed example's flat actions can be a pose or two)
+        if (s->actions.size() == checked->actions.size()) EXPECT_LT(b.size(), write_script(*s).size() / 2);
     }
 }
 
@@ -261,6 +264,158 @@ TEST(Codec, RawFallbackRoundTrips) {
     EXPECT_TRUE(same_script(*back.script, *s));
     EXPECT_EQ(back.script->actions[0].tracks[0].initial, 0.1 + 0.2);
     EXPECT_EQ(back.script->actions[0].tracks[0].atoms[0].frames, t.atoms[0].frames);
+}
+
+// ---- notation 2: holds and stated durations ------------------------------
+
+const char* hold_script =
+    "hal 2\n"
+    "rate 120\n"
+    "\n"
+    "action squat\n"
+    "  duration 60f\n"
+    "  Knee.rx  0 | B 10f +20  G 10f +20  H 20f  R 10f -20  Y 10f -20\n"
+    "  Knee.ry : GHBG\n"
+    "end\n"
+    "\n"
+    "action stand\n"
+    "  duration 0.5s\n"
+    "  Arm.rz = 80\n"
+    "end\n";
+
+TEST(CodecHolds, SmallScriptHasThisExactEncoding) {
+    std::optional<checked::Script> s = test::checked_text(hold_script);
+    ASSERT_TRUE(s);
+    ASSERT_EQ(s->version, 2);
+    Bytes b = encoded(*s);
+    // magic, format version 1, flags 0x10 (notation), notation byte 2, rate 120; counts: 2 actions,
+    // 3 tracks, 9 kinetemes, names size, payload size; names: skeleton "" (1), meta 0 (1),
+    // "squat" (6) + 2 tracks, "stand" (6) + 1 track, joints 2 + "Knee" (5) + "Arm" (4),
+    // channels 3 + "rx" "ry" "rz" (3 each)
+    std::size_t names = 1 + 1 + 6 + 1 + 6 + 1 + 1 + 5 + 4 + 1 + 3 * 3;
+    std::size_t payload = b.size() - (15 + 5 + names + 4);
+    EXPECT_EQ(Bytes(b.begin(), b.begin() + 20),
+              (Bytes{'H', 'A', 'L', 'B', 1, 0x10, 2, 0, 0, 0, 0, 0, 0, 0x5E, 0x40, 2, 3, 9,
+                     static_cast<std::uint8_t>(names), static_cast<std::uint8_t>(payload)}));
+    EXPECT_EQ(names, 36u);
+    EXPECT_EQ(payload, 24u);
+    EXPECT_EQ(b.size(), 84u);
+
+    DecodeResult back = decode(b);
+    ASSERT_TRUE(back.script) << back.error.message;
+    EXPECT_TRUE(same_script(*back.script, *s));
+    EXPECT_EQ(back.script->version, 2);
+    const checked::Track& knee = back.script->actions[0].tracks[0];
+    ASSERT_EQ(knee.atoms.size(), 5u);
+    EXPECT_EQ(knee.atoms[2].kineteme, Kineteme::H);
+    EXPECT_EQ(knee.atoms[2].frames, 20);
+    EXPECT_EQ(knee.atoms[2].displacement, 0);
+    EXPECT_EQ(back.script->actions[0].tracks[1].word,
+              (std::vector<Kineteme>{Kineteme::G, Kineteme::H, Kineteme::B, Kineteme::G}));
+    EXPECT_EQ(back.script->actions[0].frames, std::optional<double>(60));
+    EXPECT_EQ(back.script->actions[1].frames, std::optional<double>(60));
+    EXPECT_EQ(write_script(*back.script), write_script(*s));
+}
+
+TEST(CodecHolds, NotationOneFilesAreUnchanged) {
+    // a notation-1 script has no notation byte and the payload of before: the 88 bytes above
+    checked::Script s = *test::checked_text(small_script);
+    Bytes one = encoded(s);
+    ASSERT_EQ(one.size(), 88u);
+    EXPECT_EQ(one[5], 0);
+    // the same script as notation 2 (no holds, no durations): the notation byte; the payload's
+    // two more decisions ("no holds", and "no stated duration" for its one action) fit in its 24 bytes
+    s.version = 2;
+    Bytes two = encoded(s);
+    EXPECT_EQ(two.size(), 89u);
+    EXPECT_EQ(two[5], 0x10);
+    EXPECT_EQ(two[6], 2);
+    DecodeResult back = decode(two);
+    ASSERT_TRUE(back.script) << back.error.message;
+    EXPECT_TRUE(same_script(*back.script, s));
+    EXPECT_EQ(write_script(*back.script).substr(0, 6), "hal 2\n");
+}
+
+TEST(CodecHolds, LanguageCasesRoundTripExactly) {
+    for (const char* name : {"v2_holds.hal", "v2_durations.hal", "v2_reads_version_1.hal"}) {
+        SCOPED_TRACE(name);
+        std::optional<checked::Script> checked =
+            test::checked_text(test::read_text(std::filesystem::path(HAL_EXAMPLES_DIR) / ".." / "tests" / "lang" / name));
+        ASSERT_TRUE(checked);
+        std::optional<checked::Script> s = test::flat_actions(*checked);
+        ASSERT_TRUE(s);
+        Bytes b = encoded(*s);
+        DecodeResult back = decode(b);
+        ASSERT_TRUE(back.script) << back.error.message;
+        EXPECT_TRUE(same_script(*back.script, *s));
+        EXPECT_EQ(write_script(*back.script), write_script(*s));
+    }
+}
+
+TEST(CodecHolds, RandomScriptsRoundTripExactly) {
+    test::RandomHoldScript generator(12);
+    int holds = 0, stated = 0, poses = 0;
+    for (int i = 0; i < 300; ++i) {
+        std::string text = generator.next();
+        std::optional<checked::Script> s = test::checked_text(text);
+        ASSERT_TRUE(s);
+        Bytes b = encoded(*s);
+        DecodeResult back = decode(b);
+        ASSERT_TRUE(back.script) << back.error.message;
+        ASSERT_TRUE(same_script(*back.script, *s)) << text;
+        ASSERT_EQ(write_script(*back.script), write_script(*s)) << text;
+        for (const checked::Action& a : s->actions) {
+            stated += a.frames.has_value();
+            bool timed = false;
+            for (const checked::Track& t : a.tracks) {
+                holds += static_cast<int>(std::count(t.word.begin(), t.word.end(), Kineteme::H));
+                timed |= t.form == checked::TrackForm::quantitative;
+            }
+            poses += a.frames && !timed;
+        }
+    }
+    EXPECT_GT(holds, 500);  // the cases are exercised
+    EXPECT_GT(stated, 50);
+    EXPECT_GT(poses, 20);
+}
+
+TEST(CodecHolds, RawDurationsAndValuesRoundTrip) {
+    // a hold and a pose between frames (raw doubles), a stated duration that is not quite the
+    // tracks' total (within E080's tolerance: coded on its own)
+    checked::Script s;
+    s.version = 2;
+    s.rate = 7;
+    checked::Track t{"J", "rx", checked::ChannelKind::rotation, checked::TrackForm::quantitative, 0.1 + 0.2, {}, {}};
+    t.atoms = {{Kineteme::H, 1.0 / 3, 0}, {Kineteme::B, 2, 1e-7}, {Kineteme::G, 1, 0.1 + 0.2}, {Kineteme::H, 5, 0}};
+    t.word = {Kineteme::H, Kineteme::B, Kineteme::G, Kineteme::H};
+    checked::Action timed{"timed", {t}};
+    timed.frames = t.total_frames() + 5e-7;
+    checked::Track c{"K", "tx", checked::ChannelKind::translation, checked::TrackForm::constant, -2.5, {}, {}};
+    checked::Action pose{"pose", {c}};
+    pose.frames = 10.0 / 3;
+    s.actions = {timed, pose};
+    ASSERT_EQ(test::checker_report(s), "");
+    Bytes b = encoded(s);
+    DecodeResult back = decode(b);
+    ASSERT_TRUE(back.script) << back.error.message;
+    EXPECT_TRUE(same_script(*back.script, s));
+    EXPECT_EQ(back.script->actions[0].frames, timed.frames);
+    EXPECT_EQ(back.script->actions[1].frames, 10.0 / 3);
+    EXPECT_EQ(back.script->actions[0].tracks[0].atoms[0].frames, 1.0 / 3);
+}
+
+TEST(CodecHolds, EncoderRefusesWhatItCannotStore) {
+    checked::Script s = *test::checked_text(hold_script);
+    s.version = 1;
+    EXPECT_EQ(encode(s).error, "action 'squat' states its duration: that needs notation version 2");
+    s.actions[0].frames.reset();
+    EXPECT_EQ(encode(s).error, "track Knee.rx holds (H): that needs notation version 2");
+    s = *test::checked_text(hold_script);
+    s.version = 3;
+    EXPECT_EQ(encode(s).error, "notation version 3 cannot be stored");
+    s.version = 2;
+    s.actions[1].layers.push_back({});
+    EXPECT_EQ(encode(s).error, "action 'stand' plays other actions: the codec stores flat scripts");
 }
 
 // ---- lossy -------------------------------------------------------------
@@ -435,6 +590,92 @@ TEST(CodecLossy, CoarseTimeStepsKeepTotalsAndAtomsAtLeastOneStep) {
     EXPECT_LT(refused, 200);
 }
 
+TEST(CodecLossy, HoldsStayHoldsAndDurationsAreQuantized) {
+    test::RandomHoldScript generator(77);
+    int holds = 0, pushed = 0, poses = 0, refused = 0;
+    for (int i = 0; i < 200; ++i) {
+        std::optional<checked::Script> s = test::checked_text(generator.next());
+        ASSERT_TRUE(s);
+        for (auto [step, time_step] : {std::pair{0.5, std::optional<double>{}}, std::pair{4.0, std::optional<double>{2}},
+                                       std::pair{1.0, std::optional<double>{0.5}}}) {
+            SCOPED_TRACE(testing::Message() << write_script(*s) << "step " << step << " time step " << time_step.value_or(0));
+            EncodeOptions o;
+            o.steps = {step, step, time_step};
+            EncodeResult r = encode(*s, o);
+            if (!r.bytes) {
+                EXPECT_NE(r.error.find("too coarse"), std::string::npos) << r.error;
+                ++refused;
+                continue;
+            }
+            DecodeResult back = decode(*r.bytes);
+            ASSERT_TRUE(back.script) << back.error.message;
+            ASSERT_EQ(test::checker_report(*back.script), "");
+            EXPECT_EQ(back.script->version, 2);
+            Grid g = grid_for_step(step);
+            for (std::size_t a = 0; a < s->actions.size(); ++a) {
+                const checked::Action &xa = s->actions[a], &ya = back.script->actions[a];
+                std::optional<double> total;  // of the decoded action's first quantitative track
+                for (std::size_t j = 0; j < xa.tracks.size(); ++j) {
+                    const checked::Track &x = xa.tracks[j], &y = ya.tracks[j];
+                    ASSERT_EQ(x.word, y.word);  // holds stay holds, and nothing else becomes one
+                    if (x.form != checked::TrackForm::quantitative) continue;
+                    ASSERT_EQ(x.atoms.size(), y.atoms.size());
+                    if (!total) total = y.total_frames();
+                    EXPECT_EQ(y.total_frames(), *total);
+                    // the closed loop of CodecLossy.SmallAtomsArePushedAndTheErrorIsBounded, where a
+                    // hold keeps its border (the one before it) and so its error
+                    Borders bx = borders_of(x), by = borders_of(y);
+                    std::int64_t q = *g.nearest(x.initial);
+                    int run = 0;
+                    for (std::size_t k = 1; k < bx.values.size(); ++k) {
+                        const checked::Atom& atom = y.atoms[k - 1];
+                        if (is_hold(atom.kineteme)) {
+                            EXPECT_EQ(atom.displacement, 0.0);
+                            EXPECT_EQ(by.values[k], by.values[k - 1]);
+                            ++holds;
+                        } else {
+                            std::int64_t rounded = *g.nearest(bx.values[k]);
+                            int sign = velocity_sign(atom.kineteme);
+                            bool push = sign > 0 ? rounded <= q : rounded >= q;
+                            std::int64_t expected = push ? q + sign : rounded;
+                            run = push ? run + 1 : 0;
+                            pushed += push;
+                            EXPECT_NEAR(atom.displacement, g.value(expected - q), 1e-12);
+                            q = expected;
+                        }
+                        double slack = 2.0 * static_cast<double>(k + 1) * DBL_EPSILON * std::max(bx.magnitude, by.magnitude) + 1e-12;
+                        EXPECT_LE(std::fabs(by.values[k] - bx.values[k]), step / 2 + run * step + slack) << "border " << k;
+                        if (time_step) {
+                            EXPECT_GE(atom.frames, *time_step);
+                            double steps = atom.frames / *time_step;
+                            EXPECT_EQ(steps, std::round(steps));
+                        } else {
+                            EXPECT_EQ(atom.frames, x.atoms[k - 1].frames);
+                        }
+                    }
+                }
+                ASSERT_EQ(xa.frames.has_value(), ya.frames.has_value());
+                if (!xa.frames) continue;
+                if (total) {
+                    EXPECT_EQ(*ya.frames, *total);  // the quantized tracks' total
+                } else if (time_step) {             // a pose: the nearest step, at least one
+                    ++poses;
+                    double steps = *ya.frames / *time_step;
+                    EXPECT_EQ(steps, std::round(steps));
+                    EXPECT_TRUE(std::fabs(*ya.frames - *xa.frames) <= *time_step / 2 || *ya.frames == *time_step)
+                        << *xa.frames << " -> " << *ya.frames;
+                } else {
+                    EXPECT_EQ(*ya.frames, *xa.frames);
+                }
+            }
+        }
+    }
+    EXPECT_GT(holds, 1000);  // the cases are exercised
+    EXPECT_GT(pushed, 100);
+    EXPECT_GT(poses, 10);
+    EXPECT_LT(refused, 200);
+}
+
 TEST(CodecLossy, RefusesBadSteps) {
     checked::Script s = *test::checked_text(small_script);
     EncodeOptions o;
@@ -486,6 +727,65 @@ TEST(CodecDecode, ReportsWhereAndWhat) {
                                        crc32(std::span(good).first(84)), crc32(std::span(b).first(84))));
     b[key] = ' ';
     EXPECT_EQ(error_of(b, false), fmt::format("{}: metadata key ' ubject' is not an identifier", key - 1));
+}
+
+TEST(CodecDecode, NotationTwoErrors) {
+    checked::Script s = *test::checked_text(hold_script);
+    Bytes good = encoded(s);
+    ASSERT_EQ(good.size(), 84u);
+    auto error_of = [](Bytes b, bool checksum = true) {
+        if (b.size() > 20) {  // a whole file: a new checksum, so that the error is the one planted
+            std::uint32_t crc = crc32(std::span<const std::uint8_t>(b).first(b.size() - 4));
+            for (int i = 0; i < 4; ++i) b[b.size() - 4 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+        }
+        DecodeResult r = decode(b, {checksum});
+        EXPECT_FALSE(r.script);
+        return std::to_string(r.error.offset) + ": " + r.error.message;
+    };
+    Bytes b = good;
+    b[6] = 3;
+    EXPECT_EQ(error_of(b), "6: unsupported notation version 3 (this hal reads versions 1 and 2)");
+    b[6] = 0;
+    EXPECT_EQ(error_of(b), "6: unsupported notation version 0 (this hal reads versions 1 and 2)");
+    b[6] = 1;
+    EXPECT_EQ(error_of(b), "6: notation version 1 is stored without the notation flag");
+    b = good;
+    b.resize(6);
+    EXPECT_EQ(error_of(b, false), "6: file ends inside the header");
+    // a notation-1 file with the flag set: its rate's first byte is read as the notation
+    Bytes one = encoded(*test::checked_text(small_script));
+    one[5] = 0x10;
+    EXPECT_EQ(error_of(one), "6: unsupported notation version 0 (this hal reads versions 1 and 2)");
+
+    // a stated duration the tracks do not last: the coder's position after the action
+    EncodeOptions unverified;
+    unverified.verify = false;
+    checked::Script wrong = s;
+    wrong.actions[0].frames = 50;  // the tracks last 60
+    EXPECT_EQ(error_of(*encode(wrong, unverified).bytes),
+              "77: the duration of action 'squat' is 50 frames, but its tracks last 60");
+    EXPECT_EQ(encode(wrong).error, "the encoding does not decode (byte 77: the duration of action 'squat' is 50 "
+                                   "frames, but its tracks last 60)");
+    wrong.actions[0].frames = 60 + 2e-6;  // beyond E080's tolerance of 1e-6 frame
+    EXPECT_EQ(error_of(*encode(wrong, unverified).bytes),
+              "82: the duration of action 'squat' is 60.000002 frames, but its tracks last 60");
+    wrong = s;
+    wrong.actions[1].frames = std::nan("");  // a raw double
+    EXPECT_EQ(error_of(*encode(wrong, unverified).bytes), "87: action 'stand': duration not positive");
+    wrong.actions[1].frames = 2e9;
+    EXPECT_EQ(error_of(*encode(wrong, unverified).bytes), "86: action 'stand': duration out of range");
+    wrong.actions[1].frames = 1e-9 * 120 / 2;  // 0.5e-9 s: above DBL_MIN, written 5e-10s
+    DecodeResult tiny = decode(*encode(wrong, unverified).bytes);
+    ASSERT_TRUE(tiny.script) << tiny.error.message;
+    EXPECT_EQ(test::checker_report(*tiny.script), "");
+
+    // a hold's displacement is not stored: it decodes to 0, whatever the script said
+    wrong = s;
+    wrong.actions[0].tracks[0].atoms[2].displacement = 5;
+    DecodeResult held = decode(*encode(wrong, unverified).bytes);
+    ASSERT_TRUE(held.script);
+    EXPECT_EQ(held.script->actions[0].tracks[0].atoms[2].displacement, 0);
+    EXPECT_EQ(encode(wrong).error, "internal error: the lossless encoding decodes to a different script");
 }
 
 }  // namespace

@@ -54,6 +54,17 @@
 // Qualitative tracks have no durations:
 // they are left out of the compiled action (compile_action's contract) and
 // of the comparison.
+//
+// Composition (notation 2). The examples go through the composition stage
+// (every action expanded, as hal compile does; a timeless pose compiles to
+// one frame and is left out), and so do composed actions: repeats, layers
+// with a mirrored and phased part, parts joined one after another with
+// their speed, amplitude, phase and duration modified, and every example
+// mirrored and slowed down. Their analysis must give back the expanded
+// words, holds included (analysed with holds below 1e-6 deg/s, as
+// tests/unit/holds_test.cpp's fixpoint with holds): joins are atom borders
+// like any other (compose_joins_test.cpp).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,14 +80,18 @@
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
 #include "corpus/corpus.hpp"
+#include "tests/unit/compose_support.hpp"
 #include "tests/unit/corpus.hpp"
 #include "tests/unit/test_support.hpp"
 
 namespace hal::compiler {
 namespace {
 
-analyzer::AnalyzeOptions fixpoint_options(double rate) {
+analyzer::AnalyzeOptions fixpoint_options(double rate, bool holds = false) {
     analyzer::AnalyzeOptions o;
+    // holds (notation 2): below 1e-6 deg/s, as tests/unit/holds_test.cpp's
+    // fixpoint with holds explains — a compiled hold is exactly constant
+    if (holds) o.holds.speed = 1e-6;
     o.lowpass.cutoff_hz = rate;  // above Nyquist: every component passes
     o.segments.artifact = 1;
     o.segments.unit = analyzer::SegmentOptions::Unit::frames;
@@ -105,6 +120,7 @@ std::string word(const checked::Track& t) {
 
 struct Tally {
     std::size_t quantitative = 0, words_equal = 0, borders_within = 0, constant = 0, constant_kept = 0;
+    std::size_t holds = 0, poses = 0;  // H atoms compared; timeless poses left out
     // the borders of the tracks whose words are equal: how many, and how many
     // moved, by kind (an extremum is a G|R or Y|B border, the rest inflections)
     std::size_t extrema = 0, extrema_moved = 0, inflections = 0, inflections_moved = 0;
@@ -118,8 +134,12 @@ struct Tally {
 void fixpoint(const checked::Script& script, const checked::Action& original, const runtime::Skeleton& skeleton,
               Method method, const analyzer::AnalyzeOptions& analysis, const std::string& context, Tally& tally) {
     checked::Action action{original.name, {}};
-    for (const checked::Track& t : original.tracks)
-        if (t.form != checked::TrackForm::qualitative) action.tracks.push_back(t);
+    action.frames = original.frames;
+    for (const checked::Track& t : original.tracks) {
+        if (t.form == checked::TrackForm::qualitative) continue;
+        for (const checked::Atom& a : t.atoms) tally.holds += is_hold(a.kineteme);
+        action.tracks.push_back(t);
+    }
     std::vector<analyzer::Dof> every = analyzer::all_dofs(skeleton), dofs;
     for (const checked::Track& t : action.tracks) {
         std::string error;
@@ -183,7 +203,9 @@ void expect_fixpoint(const Tally& t, const std::string& what) {
               << t.borders_within << " with every border within 1 frame, worst border " << t.worst_border << " frames"
               << (t.worst_where.empty() ? "" : " (" + t.worst_where + ")") << "; borders moved: " << t.extrema_moved
               << " of " << t.extrema << " extrema, " << t.inflections_moved << " of " << t.inflections
-              << " inflections; " << t.constant_kept << " of " << t.constant << " constant tracks constant\n";
+              << " inflections; " << t.constant_kept << " of " << t.constant << " constant tracks constant"
+              << (t.holds ? "; " + std::to_string(t.holds) + " holds among the atoms" : "")
+              << (t.poses ? "; " + std::to_string(t.poses) + " timeless poses left out" : "") << "\n";
     std::string differences;
     for (const std::string& d : t.differences) differences += "  " + d + "\n";
     EXPECT_EQ(t.words_equal, t.quantitative) << what << "\n" << differences;
@@ -191,14 +213,6 @@ void expect_fixpoint(const Tally& t, const std::string& what) {
     EXPECT_LE(t.worst_border, 1) << what;
     EXPECT_EQ(t.constant_kept, t.constant) << what << "\n" << differences;
     EXPECT_GT(t.quantitative, 0u) << what;
-}
-
-checked::Script read_script(const std::filesystem::path& path) {
-    SourceFile file(path.string(), test::read_text(path));
-    Diagnostics d;
-    std::optional<checked::Script> script = parse_and_check(file, d);
-    EXPECT_TRUE(script) << path;
-    return script ? *script : checked::Script{};
 }
 
 runtime::Skeleton humanoid() {
@@ -232,19 +246,112 @@ runtime::Motion load_walk(const std::string& trial) {
     return load_clip("cmu-amc/" + subject + "/" + trial + ".amc", "cmu-amc/" + subject + "/" + subject + ".asf");
 }
 
+// Every action of every example, expanded by the composition stage (what
+// hal compile compiles).
 void examples(Method method) {
     runtime::Skeleton skeleton = humanoid();
     Tally tally;
     std::vector<std::filesystem::path> scripts = test::example_scripts();
-    ASSERT_EQ(scripts.size(), 3u);
+    ASSERT_GE(scripts.size(), 3u);
     for (const std::filesystem::path& path : scripts) {
-        checked::Script script = read_script(path);
+        auto composed = test::compose_file(path, &skeleton);
+        ASSERT_TRUE(composed->ok()) << path << "\n" << composed->report();
+        const checked::Script& script = *composed->program.main().script;
         ASSERT_FALSE(script.actions.empty()) << path;
-        for (const checked::Action& action : script.actions)
-            fixpoint(script, action, skeleton, method, fixpoint_options(script.rate),
+        for (const checked::Action& action : script.actions) {
+            std::optional<checked::Script> flat = composed->expand(action.name);
+            ASSERT_TRUE(flat) << path << " " << action.name << "\n" << composed->report();
+            const checked::Action& expanded = flat->actions.front();
+            if (action_seconds(expanded, flat->rate) == 0) {
+                ++tally.poses;
+                continue;
+            }
+            fixpoint(*flat, expanded, skeleton, method, fixpoint_options(flat->rate, true),
                      path.filename().string() + " " + action.name, tally);
+        }
     }
     expect_fixpoint(tally, std::string("examples, ") + std::string(method_name(method)));
+}
+
+// Composed actions, on a left-leg cycle and an arm movement of their own,
+// joined directly and through transitions and a hold
+// (whole frames throughout: speed 0.5, phase 0.5 on atom borders; a phase
+// only in a layer of its own, since it moves where the part starts), and every
+// example's first action mirrored and slowed down.
+const char* const composed_script = R"(hal 2
+rate 120
+skeleton "skeletons/humanoid.bvh"
+
+action steps
+  play left_leg repeat 4
+end
+
+action both_legs
+  play left_leg repeat 3
+  play left_leg mirror phase 0.5 repeat 3
+  play arm repeat 2 amplitude 1.5
+end
+
+action direct
+  play left_leg
+  then left_leg speed 0.5
+  then left_leg amplitude 0.5
+  then left_leg duration 264f
+  then left_leg mirror mirror
+end
+
+action bridged
+  play left_leg
+  then transition 0.4s
+  then arm
+  then hold 0.25s
+  then transition 0.3s
+  then left_leg mirror
+  then transition 0.5s
+end
+
+action left_leg
+  LeftHip.Xrotation  -30 | B 26f +15  G 40f +25  R 26f -22  Y 40f -18
+  LeftKnee.Xrotation   5 | B 53f +30  G 13f +10  R 33f -30  Y 33f -10
+  LeftAnkle.Xrotation  0 | B  4f  +3  G  7f  +3  R 22f  -9  Y 33f  -7  B 10f +13
+                         | G  8f +12  R 10f  -9  Y 22f  -8  B 16f  +2
+end
+
+action arm
+  RightShoulder.Zrotation  80 | R 50f -40  Y 49f -30  B 50f +30  G 49f +40
+  RightElbow.Yrotation     10 | B 33f +20  G 66f +25  R 66f -25  Y 33f -20
+end
+)";
+
+void composed(Method method) {
+    runtime::Skeleton skeleton = humanoid();
+    Tally tally;
+    auto own = test::compose_text(std::string(HAL_EXAMPLES_DIR) + "/__fixpoint_test.hal", composed_script, &skeleton);
+    ASSERT_TRUE(own->ok()) << own->report();
+    for (const char* name : {"steps", "both_legs", "direct", "bridged"}) {
+        std::optional<checked::Script> flat = own->expand(name);
+        ASSERT_TRUE(flat) << name << "\n" << own->report();
+        fixpoint(*flat, flat->actions.front(), skeleton, method, fixpoint_options(flat->rate, true), name, tally);
+    }
+    for (const std::filesystem::path& path : test::example_scripts()) {
+        auto example = test::compose_file(path, &skeleton);
+        ASSERT_TRUE(example->ok()) << path << "\n" << example->report();
+        const checked::Script& script = *example->program.main().script;
+        const std::string text = fmt::format(
+            "hal 2\nrate {}\nskeleton \"{}\"\nimport \"{}\"\naction mirrored_\n  play {} mirror\nend\n"
+            "action slow_\n  play {} speed 0.5\nend\n",
+            script.rate, script.skeleton, path.filename().string(), script.actions.front().name,
+            script.actions.front().name);
+        auto c = test::compose_text(std::string(HAL_EXAMPLES_DIR) + "/__fixpoint_test.hal", text, &skeleton);
+        ASSERT_TRUE(c->ok()) << c->report();
+        for (const char* name : {"mirrored_", "slow_"}) {
+            std::optional<checked::Script> flat = c->expand(name);
+            ASSERT_TRUE(flat) << path << " " << name << "\n" << c->report();
+            fixpoint(*flat, flat->actions.front(), skeleton, method, fixpoint_options(flat->rate, true),
+                     path.filename().string() + " " + name, tally);
+        }
+    }
+    expect_fixpoint(tally, std::string("composed actions, ") + std::string(method_name(method)));
 }
 
 // The analyzer's script of a capture (every DOF; `source`: hal analyze's
@@ -279,6 +386,8 @@ void others_fixpoint(Method method) {
 
 TEST(Fixpoint, ExamplesSmooth) { examples(Method::smooth); }
 TEST(Fixpoint, ExamplesPaper) { examples(Method::paper); }
+TEST(Fixpoint, ComposedSmooth) { composed(Method::smooth); }
+TEST(Fixpoint, ComposedPaper) { composed(Method::paper); }
 
 TEST(Fixpoint, CorpusWalksSmooth) {
     HAL_REQUIRE_CORPUS();

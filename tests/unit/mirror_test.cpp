@@ -22,6 +22,7 @@
 #include "runtime/bvh.hpp"
 #include "runtime/forward_kinematics.hpp"
 #include "tests/unit/corpus.hpp"
+#include "tests/unit/mirror_support.hpp"
 #include "tests/unit/test_support.hpp"
 
 namespace hal::runtime {
@@ -141,25 +142,7 @@ ReflectionError reflection_error(const Skeleton& s, const Clip& clip, const Mirr
     return worst;
 }
 
-// `s` made symmetric by its own map: each right joint's offset (and end
-// site) the reflection of its left partner's, each joint without partner
-// moved onto the plane through 0 (so the symmetrized plane is at 0).
-Skeleton symmetrized(const Skeleton& s, const MirrorMap& map) {
-    Skeleton out = s;
-    Eigen::Matrix3d m = Eigen::Matrix3d::Identity() - 2 * map.normal * map.normal.transpose();
-    for (std::size_t j = 0; j < s.joints.size(); ++j) {
-        int k = map.partner[j];
-        Joint& joint = out.joints[j];
-        if (k == static_cast<int>(j)) {
-            joint.offset = (joint.offset + m * joint.offset) / 2;
-            if (joint.end_site) joint.end_site = Eigen::Vector3d((*joint.end_site + m * *joint.end_site) / 2);
-        } else if (k > static_cast<int>(j)) {
-            out.joints[k].offset = m * joint.offset;
-            if (joint.end_site && out.joints[k].end_site) out.joints[k].end_site = Eigen::Vector3d(m * *joint.end_site);
-        }
-    }
-    return out;
-}
+using test::symmetrized;  // tests/unit/mirror_support.hpp
 
 // ---- pairs ------------------------------------------------------------------
 

@@ -4,6 +4,7 @@
 swing.bvh   two joints, 1 s at 120 fps: a hip that sways and a knee that swings twice
 sway.bvh    three joints, 0.75 s at 60 fps: a spine that bends once, a head that nods
 amc/step.amc with amc/step.asf beside it: two bones, 100 frames (AMC: 120 fps)
+rest.bvh    two joints, 4 s at 120 fps: a knee that rests, bends, rests, straightens and rests (holds)
 """
 import math
 
@@ -35,6 +36,15 @@ def sway():
     ]
 
 
+def rest():
+    def knee(t):  # at rest 0.5 s, bends 40 deg in 1 s, rests 1 s, straightens in 1 s, rests 0.5 s
+        def move(u):  # minimum jerk from 0 to 1 over u in [0, 1]
+            u = min(max(u, 0), 1)
+            return u * u * u * (10 - 15 * u + 6 * u * u)
+        return 40 * (move(t - 0.5) - move(t - 2.5))
+    return [[0, 90, 10 * t, 0, 0, 0, 0, knee(t), 0] for t in (k / 120 for k in range(481))]
+
+
 def bvh(joints, frames, frame_time):
     out = ["HIERARCHY"]
     depth = 0
@@ -58,6 +68,8 @@ position = "Xposition Yposition Zposition"
 rotation = "Zrotation Xrotation Yrotation"
 write("swing.bvh", bvh([("Hips", "0 0 0", f"{position} {rotation}"), ("LeftKnee", "10 -40 0", rotation)],
                         swing(), "0.008333333"))
+write("rest.bvh", bvh([("Hips", "0 0 0", f"{position} {rotation}"), ("LeftKnee", "10 -40 0", rotation)],
+                       rest(), "0.008333333"))
 write("sway.bvh", bvh([("Hips", "0 0 0", f"{position} {rotation}"), ("Spine", "0 10 0", rotation),
                        ("Head", "0 30 0", rotation)], sway(), "0.016666667"))
 

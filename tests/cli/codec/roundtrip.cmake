@@ -1,4 +1,6 @@
-# cli.codec_roundtrip_*: `hal encode IN -o a.halb`, `hal decode a.halb -o a.hal`,
+# cli.codec_roundtrip_*: `hal expand IN -o flat.hal` beside a copy of IN's
+# folder (the codec stores flat scripts; the skeleton path stays as written),
+# `hal encode flat.hal -o a.halb`, `hal decode a.halb -o a.hal`,
 # then a.hal must check, equal EXPECT when given, decode to the same text on
 # standard output, and encode again to the same bytes (a lossless encoding
 # depends only on the values), run in an emptied WORKDIR.
@@ -15,7 +17,11 @@ function(run_hal)
   set(out "${out}" PARENT_SCOPE)
 endfunction()
 
-run_hal(encode ${IN} -o a.halb)
+get_filename_component(examples ${IN} DIRECTORY)
+file(COPY ${examples}/ DESTINATION ${WORKDIR}/src)
+get_filename_component(name ${IN} NAME)
+run_hal(expand src/${name} -o src/flat.hal)
+run_hal(encode --no-skeleton src/flat.hal -o a.halb)
 run_hal(decode a.halb -o a.hal)
 file(READ ${WORKDIR}/a.hal decoded)
 if(DEFINED EXPECT)
