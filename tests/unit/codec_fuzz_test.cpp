@@ -45,13 +45,19 @@ void try_decode(const Bytes& b, bool checksum, Tally& tally) {
         for (const checked::Track& t : a.tracks) {
             for (std::size_t i = 0; i < t.word.size(); ++i) {
                 ASSERT_TRUE(s.version == 2 || !is_hold(t.word[i]));
-                if (i > 0) ASSERT_EQ(classify(t.word[i - 1], t.word[i]), Transition::allowed);
+                if (i > 0) {
+                    ASSERT_EQ(classify(t.word[i - 1], t.word[i]), Transition::allowed);
+                }
             }
             for (const checked::Atom& x : t.atoms)
-                if (is_hold(x.kineteme)) ASSERT_EQ(x.displacement, 0.0);
+                if (is_hold(x.kineteme)) {
+                    ASSERT_EQ(x.displacement, 0.0);
+                }
             if (t.form == checked::TrackForm::quantitative && !total) total = t.total_frames();
         }
-        if (a.frames && total) ASSERT_LE(std::fabs(*a.frames - *total), 1e-6);
+        if (a.frames && total) {
+            ASSERT_LE(std::fabs(*a.frames - *total), 1e-6);
+        }
     }
 }
 

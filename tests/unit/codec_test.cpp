@@ -235,7 +235,9 @@ TEST(Codec, ExamplesRoundTripExactly) {
         EXPECT_TRUE(same_script(*back.script, *s));
         EXPECT_EQ(write_script(*back.script), write_script(*s));
         // small scripts: names and meta weigh (a composed example's flat actions can be a pose or two)
-        if (s->actions.size() == checked->actions.size()) EXPECT_LT(b.size(), write_script(*s).size() / 2);
+        if (s->actions.size() == checked->actions.size()) {
+            EXPECT_LT(b.size(), write_script(*s).size() / 2);
+        }
     }
 }
 
