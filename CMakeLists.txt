@@ -26,6 +26,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 set(HAL_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "motion-capture corpus read by the corpus tests (never copied into the repository)")
+# npm packages, outside the repository and the build tree: three.js (the
+# interop tests, hal view's pages) and playwright-core (the browser tests),
+# installed there, pinned, by .ci/install-deps; the build downloads nothing.
+set(HAL_NODE_MODULES "$ENV{HOME}/.cache/hal/node/node_modules" CACHE PATH
+    "node_modules holding three.js and playwright-core (.ci/install-deps puts them there)")
 
 # Every library is included by folder: #include "grammar/parser.hpp".
 include_directories(${CMAKE_SOURCE_DIR})
@@ -43,6 +48,7 @@ add_subdirectory(compression)
 add_subdirectory(measures)
 add_subdirectory(plot)
 add_subdirectory(figures)
+add_subdirectory(viewer)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

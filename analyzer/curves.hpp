@@ -55,6 +55,17 @@ std::span<const DofGroup> dof_groups();
 std::optional<std::vector<Dof>> select_dofs(const runtime::Skeleton& skeleton, std::string_view selection,
                                             std::string& error);
 
+// Each leg's hip, knee and ankle (joint indices), legs in skeleton order,
+// found as lower-body finds the legs (from the shape, not names): down each
+// leg, the hip and the knee start the two consecutive bones that are longest
+// together (thigh and shin), the ankle is the joint below them. CMU's ASF
+// gives lfemur, ltibia, lfoot (lhipjoint's short bone is walked past), the
+// daz BVH lThigh, lShin, lFoot. A leg of fewer than three joints has none.
+struct LegJoints {
+    int hip = -1, knee = -1, ankle = -1;
+};
+std::vector<LegJoints> leg_joints(const runtime::Skeleton& skeleton);
+
 // The curves of `dofs` over the clip, in the order given: rotations unwrapped
 // frame to frame (runtime::unwrap_rotations: each value moved by whole turns
 // to be within 180° of the previous frame's), translations as stored.

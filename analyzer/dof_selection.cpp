@@ -65,24 +65,68 @@ void mark_subtree(const Children& children, int j, std::vector<bool>& marked) {
     for (int c : children[j]) mark_subtree(children, c, marked);
 }
 
-// Per joint: whether it is in the lower body (the rule at the top of the file).
-std::vector<bool> lower_body(const runtime::Skeleton& skeleton) {
-    std::vector<bool> lower(skeleton.joints.size(), false);
-    if (skeleton.joints.empty()) return lower;
-    Children children = children_of(skeleton);
+// The pelvis and the first joint of each leg (the rule at the top of the file).
+struct Legs {
+    int pelvis = -1;
+    std::vector<int> roots;
+};
+
+Legs legs(const runtime::Skeleton& skeleton, const Children& children) {
+    Legs out;
+    if (skeleton.joints.empty()) return out;
     int pelvis = 0;
-    lower[0] = true;
-    while (children[pelvis].size() == 1) lower[pelvis = children[pelvis].front()] = true;
+    while (children[pelvis].size() == 1) pelvis = children[pelvis].front();
+    out.pelvis = pelvis;
     const std::vector<int>& parts = children[pelvis];
-    if (parts.empty()) return lower;
+    if (parts.empty()) return out;
     auto upper = std::max_element(parts.begin(), parts.end(), [&](int a, int b) {
         return subtree_size(children, a) < subtree_size(children, b);
     });
     double leg_reach = 0.25 * runtime::skeleton_height(skeleton);
     for (auto part = parts.begin(); part != parts.end(); ++part)
-        if (part != upper && reach(skeleton, children, *part) > leg_reach) mark_subtree(children, *part, lower);
+        if (part != upper && reach(skeleton, children, *part) > leg_reach) out.roots.push_back(*part);
+    return out;
+}
+
+// Per joint: whether it is in the lower body (the rule at the top of the file).
+std::vector<bool> lower_body(const runtime::Skeleton& skeleton) {
+    std::vector<bool> lower(skeleton.joints.size(), false);
+    if (skeleton.joints.empty()) return lower;
+    Children children = children_of(skeleton);
+    const Legs found = legs(skeleton, children);
+    for (int j = found.pelvis; j >= 0; j = skeleton.joints[j].parent) lower[j] = true;  // the root down to the pelvis
+    for (int root : found.roots) mark_subtree(children, root, lower);
     return lower;
 }
+
+}  // namespace
+
+std::vector<LegJoints> leg_joints(const runtime::Skeleton& skeleton) {
+    const Children children = children_of(skeleton);
+    std::vector<LegJoints> out;
+    for (int root : legs(skeleton, children).roots) {
+        std::vector<int> chain{root};  // down the child that reaches farthest
+        while (!children[chain.back()].empty()) {
+            const std::vector<int>& next = children[chain.back()];
+            chain.push_back(*std::max_element(next.begin(), next.end(), [&](int a, int b) {
+                return reach(skeleton, children, a) < reach(skeleton, children, b);
+            }));
+        }
+        auto bone = [&](std::size_t i) {  // the bone from chain[i] to the next joint (or its end site)
+            if (i + 1 < chain.size()) return skeleton.joints[chain[i + 1]].offset.norm();
+            const auto& tip = skeleton.joints[chain[i]].end_site;
+            return tip ? tip->norm() : 0.0;
+        };
+        // thigh and shin: the two consecutive bones longest together, with a joint below them
+        std::size_t best = chain.size();
+        for (std::size_t i = 0; i + 2 < chain.size(); ++i)
+            if (best == chain.size() || bone(i) + bone(i + 1) > bone(best) + bone(best + 1)) best = i;
+        if (best < chain.size()) out.push_back({chain[best], chain[best + 1], chain[best + 2]});
+    }
+    return out;
+}
+
+namespace {
 
 std::string_view trimmed(std::string_view s) {
     auto blank = [](char c) { return c == ' ' || c == '\t'; };

@@ -6,6 +6,7 @@ add_executable(hal
   load_motion.cpp
   skeleton_channels.cpp
   mirror_rules.cpp
+  motion_input.cpp
   expand_command.cpp
   check_command.cpp
   convert_command.cpp
@@ -14,17 +15,21 @@ add_executable(hal
   analyze_command.cpp
   compile_command.cpp
   roundtrip_command.cpp
+  diff_command.cpp
+  error_report.cpp
   measure_command.cpp
   measure_tables_command.cpp
   compress_bench_command.cpp
   encode_command.cpp
   decode_command.cpp
+  plot_command.cpp
+  view_command.cpp
   script_front_end.cpp
   write_motion.cpp
   batch.cpp
   progress.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(hal PRIVATE hal_compose hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
+target_link_libraries(hal PRIVATE hal_compose hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime hal_viewer
   CLI11::CLI11 Threads::Threads)
 # build/hal, where README's commands call it
 set_target_properties(hal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

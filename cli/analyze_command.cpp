@@ -21,6 +21,7 @@
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
 #include "cli/load_motion.hpp"
+#include "cli/motion_input.hpp"
 #include "cli/progress.hpp"
 #include "diagnostics/render.hpp"
 #include "grammar/script_writer.hpp"
@@ -34,11 +35,7 @@ namespace fs = std::filesystem;
 unsigned hardware_threads() { return std::max(std::thread::hardware_concurrency(), 1u); }
 
 // hal analyze's analysis: the library's, with holds (docs/analyzer.md, "Holds").
-analyzer::AnalyzeOptions with_holds() {
-    analyzer::AnalyzeOptions o;
-    o.holds.speed = analyzer::default_hold_speed;
-    return o;
-}
+analyzer::AnalyzeOptions with_holds() { return analyze_defaults(); }
 
 struct AnalyzeCommandOptions {
     std::vector<std::string> inputs;
@@ -110,13 +107,10 @@ std::string action_name(const std::string& path) {
 }
 
 // `skeleton` as the script in `script_folder` (the current directory when
-// empty) names it: relative, lexically normal, with '/' separators.
+// empty) names it (path_reference: absolute when a relative path would climb
+// to the root).
 std::string skeleton_reference(const std::string& skeleton, const fs::path& script_folder) {
-    std::error_code ec;
-    fs::path base = script_folder.empty() ? fs::current_path(ec) : script_folder;
-    fs::path relative = ec ? fs::path() : fs::relative(skeleton, base, ec);
-    if (ec || relative.empty()) relative = fs::absolute(skeleton, ec);
-    return relative.lexically_normal().generic_string();
+    return path_reference(skeleton, script_folder);
 }
 
 struct Outcome {
@@ -143,6 +137,12 @@ Outcome analyze_capture(const AnalyzeCommandOptions& o, const std::string& input
         render_plain_error(reports, fmt::format("'{}' has {} frame{}: analysis needs at least 2", input,
                                                 motion.clip.frames, motion.clip.frames == 1 ? "" : "s"));
         outcome.status = status_diagnostics;
+        return outcome;
+    }
+    if (std::string problem = cutoff_problem(o.analysis.lowpass.cutoff_hz, motion.clip.rate(), input);
+        !problem.empty()) {
+        render_plain_error(reports, problem);
+        outcome.status = status_usage;
         return outcome;
     }
     std::vector<analyzer::Dof> dofs;

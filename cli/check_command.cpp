@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
+#include "diagnostics/error_budget.hpp"
 #include "diagnostics/render.hpp"
 #include "cli/script_front_end.hpp"
 
@@ -29,14 +30,22 @@ int run_check(const CheckOptions& options) {
     if (json) std::cout << "{\"files\":[";
     bool first = true;
     for (const std::string& path : options.files) {
-        std::optional<SourceFile> source = read_source(path);
+        std::string error;
+        std::optional<SourceFile> source = read_source(path, error);
         if (!source) {
+            render_plain_error(std::cerr, error);
             io_failed = true;
+            if (json) {  // the JSON carries it too, as a problem without a position
+                std::cout << (first ? "" : ",") << "{\"file\":" << json_quote(path) << ",\"errors\":1,\"diagnostics\":[";
+                render_plain_error_json(std::cout, path, error);
+                std::cout << "]}";
+                first = false;
+            }
             continue;
         }
         FrontEnd front = run_front_end(std::move(*source), options.skeleton, true);
         const SourceFile& file = front.file();
-        std::vector<Diagnostic> sorted = front.diagnostics.sorted();
+        std::vector<Diagnostic> sorted = capped(front.diagnostics.sorted());
         errors += sorted.size();
         failed_files += !sorted.empty();
         if (json) {
@@ -69,13 +78,13 @@ void add_check_command(CLI::App& app, int& status) {
     CLI::App* sub = app.add_subcommand(
         "check", "Check scripts: report every syntax and semantic problem, like a compiler");
     sub->add_option("files", options->files, "Scripts to check ('-' reads standard input)")
-        ->required();
+        ->required()->type_name("FILE");
     sub->add_option("--format", options->format, "Output: text (diagnostics on stderr) or json (on stdout)")
         ->check(CLI::IsMember({"text", "json"}));
-    sub->add_flag("!--no-skeleton", options->skeleton,
-                  "Do not check the tracks against the script's skeleton file");
-    sub->footer("A script's 'skeleton' file (relative to the script) is read, and every track must name\n"
-                "one of its joints and channels. Imported scripts are checked too, and every action is expanded\n"
+    sub->add_flag_callback("--no-skeleton", [options] { options->skeleton = false; },
+                           "Do not check the tracks against the script's skeleton file");
+    sub->footer("A script's 'skeleton' file (relative to the script; to the current folder for '-') is read,\n"
+                "and every track must name one of its joints and channels. Imported scripts are checked too, and every action is expanded\n"
                 "(what 'hal expand' prints), so problems of composition are reported where they are written.\n"
                 "Exit status: 0 all valid, 1 diagnostics, 2 usage or I/O error.");
     sub->callback([options, &status] { status = run_check(*options); });

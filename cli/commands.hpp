@@ -21,6 +21,7 @@ void add_convert_command(CLI::App& app, int& status);
 void add_compile_command(CLI::App& app, int& status);
 void add_expand_command(CLI::App& app, int& status);
 void add_roundtrip_command(CLI::App& app, int& status);
+void add_diff_command(CLI::App& app, int& status);
 void add_measure_command(CLI::App& app, int& status);
 // hal measure reproducibility and hal measure selectivity, under `measure`.
 void add_measure_table_commands(CLI::App& measure, int& status);
@@ -28,5 +29,7 @@ void add_analyze_command(CLI::App& app, int& status);
 void add_compress_bench_command(CLI::App& app, int& status);
 void add_encode_command(CLI::App& app, int& status);
 void add_decode_command(CLI::App& app, int& status);
+void add_plot_command(CLI::App& app, int& status);
+void add_view_command(CLI::App& app, int& status);
 
 }  // namespace hal::cli

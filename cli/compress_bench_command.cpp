@@ -336,7 +336,7 @@ void add_compress_bench_command(CLI::App& app, int& status) {
     sub->add_option("inputs", options->inputs, "The .bvh or .amc captures")->type_name("IN");
     sub->add_option("--list", options->list, "Also the captures a file lists, one path a line ('#' starts a comment)")
         ->type_name("FILE");
-    sub->add_option("-o,--output", options->output, "Write the report here (default: standard output)")->type_name("OUT");
+    sub->add_option("-o,--output", options->output, "Write the report here (default: standard output)")->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")
         ->type_name("FILE");
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")

@@ -38,7 +38,7 @@ int run_convert(ConvertOptions& o) {
         render_plain_error(std::cerr, "AMC output needs an ASF skeleton: convert from an .amc file");
         return status_usage;
     }
-    return write_motion(o.output, *target, loaded->motion, o.input);
+    return write_motion(o.output, *target, loaded->motion, o.input, loaded->skeleton_path);
 }
 
 }  // namespace
@@ -47,10 +47,10 @@ void add_convert_command(CLI::App& app, int& status) {
     auto options = std::make_shared<ConvertOptions>();
     CLI::App* sub = app.add_subcommand(
         "convert", "Convert a capture, keeping its motion: BVH or AMC to BVH, AMC to AMC (format from -o)");
-    sub->add_option("input", options->input, "A .bvh or .amc file")->required();
-    sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write")->required();
-    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)");
-    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)");
+    sub->add_option("input", options->input, "A .bvh or .amc file")->required()->type_name("FILE");
+    sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write")->required()->type_name("FILE");
+    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
+    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")->type_name("FPS");
     sub->footer("BVH output follows the profile every consumer loads: one root with position channels, three\n"
                 "rotation channels per joint, plain unique names. The output is written whole or not at all.\n"
                 "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.");

@@ -49,8 +49,8 @@ int run_decode(const DecodeCommandOptions& o) {
 void add_decode_command(CLI::App& app, int& status) {
     auto options = std::make_shared<DecodeCommandOptions>();
     CLI::App* sub = app.add_subcommand("decode", "Decode a binary kineteme codec file (.halb) back to a script");
-    sub->add_option("input", options->input, "The .halb file ('-' reads standard input)")->required();
-    sub->add_option("-o,--output", options->output, "The .hal script to write (default: standard output)");
+    sub->add_option("input", options->input, "The .halb file ('-' reads standard input)")->required()->type_name("FILE");
+    sub->add_option("-o,--output", options->output, "The .hal script to write (default: standard output)")->type_name("FILE");
     sub->footer("Every part of the file is checked (signature, version, counts, names, kinetemes, values,\n"
                 "checksum); a corrupt or truncated file is reported as FILE: byte N: error: MESSAGE and\n"
                 "nothing is written. The output is written whole or not at all.\n"

@@ -60,8 +60,8 @@ int run_encode(const EncodeCommandOptions& o) {
 void add_encode_command(CLI::App& app, int& status) {
     auto options = std::make_shared<EncodeCommandOptions>();
     CLI::App* sub = app.add_subcommand("encode", "Encode a script in the binary kineteme codec (.halb), lossless unless steps are given");
-    sub->add_option("script", options->script, "The .hal script ('-' reads standard input)")->required();
-    sub->add_option("-o,--output", options->output, "The .halb file to write ('-': standard output)")->required();
+    sub->add_option("script", options->script, "The .hal script ('-' reads standard input)")->required()->type_name("FILE");
+    sub->add_option("-o,--output", options->output, "The .halb file to write ('-': standard output)")->required()->type_name("FILE");
     sub->add_option("--value-step", options->value_step,
                     "Lossy: quantize rotation values (initial values, borders, constants) to this step, in degrees")
         ->check(CLI::Range(1e-6, 1e6))
@@ -73,9 +73,11 @@ void add_encode_command(CLI::App& app, int& status) {
     sub->add_option("--time-step", options->time_step, "Lossy: quantize atom borders in time to this step, in frames")
         ->check(CLI::Range(1e-6, 1e6))
         ->type_name("FRAMES");
-    sub->add_flag("!--no-skeleton", options->skeleton, "Do not check the tracks against the script's skeleton file");
+    sub->add_flag_callback("--no-skeleton", [options] { options->skeleton = false; },
+                           "Do not check the tracks against the script's skeleton file");
     sub->footer("The script must check (as with 'hal check'). Without steps the encoding is exact: 'hal decode'\n"
-                "gives back the same script. With steps, every value stays on its kineteme's side and the\n"
+                "gives back the same values, not the same text: comments, blank lines and layout are not kept.\n"
+                "With steps, every value stays on its kineteme's side and the\n"
                 "decoded script still checks (docs/codec.md). The output is written whole or not at all.\n"
                 "Exit status: 0 success, 1 the script has problems (reported file:line:col) or cannot be\n"
                 "encoded with these steps, 2 usage or I/O error.");

@@ -66,7 +66,7 @@ void add_expand_command(CLI::App& app, int& status) {
     auto options = std::make_shared<ExpandOptions>();
     CLI::App* sub = app.add_subcommand(
         "expand", "Print the flat script the compiler takes: every played part expanded into plain tracks");
-    sub->add_option("script", options->script, "The .hal script ('-' reads standard input)")->required();
+    sub->add_option("script", options->script, "The .hal script ('-' reads standard input)")->required()->type_name("FILE");
     sub->add_option("-o,--output", options->output, "The .hal file to write (default: standard output)")->type_name("FILE");
     sub->add_option("--action", options->action, "The action to expand (default: the first)")->type_name("NAME");
     sub->footer("The script is checked as 'hal compile' checks it (with its skeleton and imports). The output is one\n"

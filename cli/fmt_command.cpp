@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
+#include "diagnostics/error_budget.hpp"
 #include "diagnostics/render.hpp"
 #include "grammar/parser.hpp"
 #include "grammar/printer.hpp"
@@ -32,7 +33,7 @@ int run_fmt(const FmtOptions& options) {
         Diagnostics diagnostics;
         ast::Script script = parse(file, diagnostics);
         if (diagnostics.has_errors()) {
-            for (const Diagnostic& d : diagnostics.sorted()) render_text(std::cerr, file, d);
+            for (const Diagnostic& d : capped(diagnostics.sorted())) render_text(std::cerr, file, d);
             std::cerr << fmt::format("hal: not formatting '{}': it does not parse\n", file.path());
             status = std::max<int>(status, status_diagnostics);
             continue;
@@ -65,7 +66,7 @@ int run_fmt(const FmtOptions& options) {
 void add_fmt_command(CLI::App& app, int& status) {
     auto options = std::make_shared<FmtOptions>();
     CLI::App* sub = app.add_subcommand("fmt", "Print scripts in canonical form (comments kept)");
-    sub->add_option("files", options->files, "Scripts to format ('-' reads standard input)")->required();
+    sub->add_option("files", options->files, "Scripts to format ('-' reads standard input)")->required()->type_name("FILE");
     auto* in_place = sub->add_flag("-i,--in-place", options->in_place, "Rewrite the files in place");
     sub->add_flag("--check", options->check,
                   "Change nothing; exit 1 if a file is not in canonical form")

@@ -1,6 +1,7 @@
 // hal info FILE: what a capture holds — skeleton, channels, frames, rate, duration.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -37,7 +38,12 @@ int depth_of(const runtime::Skeleton& s, int j) {
     return d;
 }
 
-void print_text(const InfoOptions& o, const Loaded& l, double height) {
+// The rest pose's size: its height along Y (up), its span across (X or Z).
+struct Size {
+    double height, span;
+};
+
+void print_text(const InfoOptions& o, const Loaded& l, Size size) {
     const runtime::Skeleton& s = l.motion.skeleton;
     const runtime::Clip& c = l.motion.clip;
     std::cout << fmt::format("file      {}\n", o.file);
@@ -51,8 +57,12 @@ void print_text(const InfoOptions& o, const Loaded& l, double height) {
                                  l.format == Format::amc && !o.load.rate ? " (AMC stores no rate: 120 assumed, --rate sets it)" : "");
         std::cout << fmt::format("duration  {:.6g} s\n", static_cast<double>(c.frames) * c.frame_time);
     }
-    std::cout << fmt::format("height    {:.6g}{}\n", height,
-                             s.metres_per_unit > 0 ? fmt::format(" units ({:.4g} m)", height * s.metres_per_unit) : " units");
+    auto length = [&s](double units) {
+        return s.metres_per_unit > 0 ? fmt::format("{:.6g} units ({:.4g} m)", units, units * s.metres_per_unit)
+                                     : fmt::format("{:.6g} units", units);
+    };
+    std::cout << fmt::format("height    {}\n", length(size.height));
+    std::cout << fmt::format("span      {}\n", length(size.span));
     std::cout << "skeleton\n";
     for (std::size_t j = 0; j < s.joints.size(); ++j) {
         std::string channels = channel_names(s, s.joints[j], " ");
@@ -61,7 +71,7 @@ void print_text(const InfoOptions& o, const Loaded& l, double height) {
     }
 }
 
-void print_json(const InfoOptions& o, const Loaded& l, double height) {
+void print_json(const InfoOptions& o, const Loaded& l, Size size) {
     const runtime::Skeleton& s = l.motion.skeleton;
     const runtime::Clip& c = l.motion.clip;
     std::cout << fmt::format("{{\"file\":{},\"format\":\"{}\",", json_quote(o.file), format_name(l.format));
@@ -70,7 +80,7 @@ void print_json(const InfoOptions& o, const Loaded& l, double height) {
     if (l.format != Format::asf)
         std::cout << fmt::format("\"frames\":{},\"rate\":{},\"duration\":{},", c.frames, c.rate(),
                                  static_cast<double>(c.frames) * c.frame_time);
-    std::cout << fmt::format("\"height\":{},\"joints\":[", height);
+    std::cout << fmt::format("\"height\":{},\"span\":{},\"joints\":[", size.height, size.span);
     for (std::size_t j = 0; j < s.joints.size(); ++j) {
         const runtime::Joint& joint = s.joints[j];
         std::cout << fmt::format("{}{{\"name\":{},\"parent\":{},\"offset\":[{},{},{}],\"channels\":[", j ? "," : "",
@@ -88,11 +98,20 @@ void print_json(const InfoOptions& o, const Loaded& l, double height) {
 int run_info(InfoOptions& o) {
     if (o.rate_given) o.load.rate = o.rate;
     int status;
-    std::optional<Loaded> loaded = load_motion(o.file, o.load, status);
-    if (!loaded) return status;
-    double height = runtime::skeleton_height(loaded->motion.skeleton);
-    if (o.format == "json") print_json(o, *loaded, height);
-    else print_text(o, *loaded, height);
+    std::vector<std::string> problems;
+    std::optional<Loaded> loaded = load_motion(o.file, o.load, status, std::cerr, o.format == "json" ? &problems : nullptr);
+    if (!loaded) {
+        if (o.format == "json") {  // the JSON carries every error (check --format=json's form)
+            std::cout << fmt::format("{{\"file\":{},\"errors\":{},\"diagnostics\":[", json_quote(o.file), problems.size());
+            for (std::size_t i = 0; i < problems.size(); ++i) std::cout << (i ? "," : "") << problems[i];
+            std::cout << "]}\n";
+        }
+        return status;
+    }
+    const Eigen::Vector3d extent = runtime::rest_extent(loaded->motion.skeleton);
+    const Size size{extent.y(), std::max(extent.x(), extent.z())};
+    if (o.format == "json") print_json(o, *loaded, size);
+    else print_text(o, *loaded, size);
     return status_ok;
 }
 
@@ -101,11 +120,13 @@ int run_info(InfoOptions& o) {
 void add_info_command(CLI::App& app, int& status) {
     auto options = std::make_shared<InfoOptions>();
     CLI::App* sub = app.add_subcommand("info", "Describe a capture: skeleton, channels, frames, rate, duration");
-    sub->add_option("file", options->file, "A .bvh, .asf or .amc file")->required();
-    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC file (default: the .asf beside it)");
-    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the file's (AMC: 120 by default)");
+    sub->add_option("file", options->file, "A .bvh, .asf or .amc file")->required()->type_name("FILE");
+    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC file (default: the .asf beside it)")->type_name("FILE");
+    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the file's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
-    sub->footer("Exit status: 0 success, 1 the file has problems (reported file:line:col), 2 usage or I/O error.");
+    sub->footer("height: the rest pose's extent along Y, the up axis; span: its largest extent across (X or Z),\n"
+                "a T-pose's arm span.\n"
+                "Exit status: 0 success, 1 the file has problems (reported file:line:col), 2 usage or I/O error.");
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
         status = run_info(*options);

@@ -2,6 +2,7 @@
 // leave a partial file behind (write a sibling temporary, then rename).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,16 @@ std::optional<std::string> read_file(const std::string& path, std::string& error
 // Reads a script ("-" is standard input, named <stdin> in diagnostics). On
 // failure reports "hal: error: ..." on standard error and returns nullopt.
 std::optional<SourceFile> read_source(const std::string& path);
+
+// The same, reporting nothing: on failure sets `error` ("cannot read ...").
+std::optional<SourceFile> read_source(const std::string& path, std::string& error);
+
+// How a file written in `folder` (the current folder when empty) names
+// `target`: relative to the folder, lexically normal, '/' separators — or
+// absolute when the relative path would climb to the root ("../../../x/y" from
+// /a/b/c), which only holds where the two files are now. For a script's
+// skeleton line and an AMC's "#!OML:ASF" header.
+std::string path_reference(const std::string& target, const std::filesystem::path& folder);
 
 // Replaces `path` with `contents` atomically. Returns false and sets `error`
 // on failure, leaving `path` as it was.

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <limits>
 #include <ostream>
+#include <sstream>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
@@ -18,34 +20,63 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool report(std::ostream& out, const SourceFile& file, const Diagnostics& diagnostics) {
-    for (const Diagnostic& d : diagnostics.sorted()) render_text(out, file, d);
+// Where problems go: rendered on a stream, or, for --format=json, as JSON
+// objects (diagnostics there only, plain errors on the stream too).
+struct Reports {
+    std::ostream& out;
+    std::vector<std::string>* json;
+
+    void plain(const std::string& file, const std::string& message) {
+        render_plain_error(out, message);
+        if (!json) return;
+        std::ostringstream object;
+        render_plain_error_json(object, file, message);
+        json->push_back(object.str());
+    }
+};
+
+bool report(Reports& out, const SourceFile& file, const Diagnostics& diagnostics) {
+    for (const Diagnostic& d : diagnostics.sorted()) {
+        if (!out.json) {
+            render_text(out.out, file, d);
+            continue;
+        }
+        std::ostringstream object;
+        render_json(object, file, d);
+        out.json->push_back(object.str());
+    }
     return !diagnostics.has_errors();
 }
 
 // read_source, reporting on `out` instead of standard error.
-std::optional<SourceFile> read_source_to(std::ostream& out, const std::string& path) {
+std::optional<SourceFile> read_source_to(Reports& out, const std::string& path) {
     std::string error;
     std::optional<std::string> text = read_file(path, error);
     if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
         error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
     if (!text) {
-        render_plain_error(out, error);
+        out.plain(path, error);
         return std::nullopt;
     }
     return SourceFile(path, std::move(*text));
 }
 
-// The ASF for `amc`: the given one, else the only .asf in its folder.
-std::optional<std::string> find_asf(std::ostream& out, const std::string& amc, const std::string& given) {
+// The ASF for `amc`: the given one, else the one its header names (relative
+// to its folder) when that is a file, else the only .asf in its folder.
+std::optional<std::string> find_asf(Reports& out, const std::string& amc, const std::string& given,
+                                    const std::string& header) {
     if (!given.empty()) return given;
     fs::path folder = fs::path(amc).parent_path();
     std::error_code ec;
+    if (!header.empty()) {
+        fs::path named = fs::path(header).is_absolute() ? fs::path(header) : folder / header;
+        if (fs::is_regular_file(named, ec)) return named.lexically_normal().string();
+    }
     std::vector<fs::path> found;
     for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec))
         if (format_of(entry.path().string()) == Format::asf) found.push_back(entry.path());
     if (found.size() == 1) return found[0].string();
-    render_plain_error(out, fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
+    out.plain(amc, fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
                                         found.empty() ? "no .asf beside it" : "several .asf beside it"));
     return std::nullopt;
 }
@@ -54,6 +85,12 @@ std::optional<std::string> find_asf(std::ostream& out, const std::string& amc, c
 
 std::string rate_problem(double rate) {
     return rate > 0 && rate <= 1e6 ? std::string() : "--rate must be above 0 and at most 1000000";
+}
+
+std::string cutoff_problem(double cutoff_hz, double rate, const std::string& input) {
+    if (cutoff_hz < rate / 2 * (1 - 1e-6)) return {};  // files round their frame times (0.00833333 s)
+    return fmt::format("--cutoff {:.6g} Hz is not below the Nyquist frequency of '{}', {:.6g} Hz at {:.6g} fps: it would filter nothing",
+                       cutoff_hz, input, rate / 2, rate);
 }
 
 std::optional<Format> format_of(const std::string& path) {
@@ -66,16 +103,17 @@ std::optional<Format> format_of(const std::string& path) {
 }
 
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
-                                  std::ostream& reports) {
+                                  std::ostream& stream, std::vector<std::string>* json) {
+    Reports reports{stream, json};
     status = status_usage;
     std::optional<Format> format = format_of(path);
     if (!format) {
-        render_plain_error(reports, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
+        reports.plain(path, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
         return std::nullopt;
     }
     if (options.rate) {
         if (std::string problem = rate_problem(*options.rate); !problem.empty()) {
-            render_plain_error(reports, problem);
+            reports.plain(path, problem);
             return std::nullopt;
         }
     }
@@ -92,14 +130,22 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         return loaded;
     }
     std::string asf_path = path;
+    std::optional<SourceFile> amc_source;
     if (*format == Format::amc) {
-        std::optional<std::string> found = find_asf(reports, path, options.asf);
+        amc_source = read_source_to(reports, path);
+        if (!amc_source) return std::nullopt;
+        std::optional<std::string> found =
+            find_asf(reports, path, options.asf, runtime::amc_header_asf(amc_source->text()));
         if (!found) return std::nullopt;
         asf_path = *found;
         loaded.skeleton_path = asf_path;
     }
     std::optional<SourceFile> asf_source = read_source_to(reports, asf_path);
     if (!asf_source) return std::nullopt;
+    if (std::string_view text = asf_source->text(); text.substr(std::min(text.size(), text.find_first_not_of(" \t\r\n")), 9) == "HIERARCHY") {
+        reports.plain(asf_path, fmt::format("'{}' is a BVH capture, not an ASF skeleton", asf_path));
+        return std::nullopt;  // status 2: the wrong kind of file
+    }
     Diagnostics asf_diagnostics;
     std::optional<runtime::Skeleton> skeleton = runtime::read_asf(*asf_source, asf_diagnostics);
     status = status_diagnostics;
@@ -107,9 +153,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
     loaded.motion.skeleton = std::move(*skeleton);
     loaded.motion.clip.channels = loaded.motion.skeleton.channel_count();
     if (*format == Format::amc) {
-        status = status_usage;
-        std::optional<SourceFile> source = read_source_to(reports, path);
-        if (!source) return std::nullopt;
+        const std::optional<SourceFile>& source = amc_source;
         Diagnostics diagnostics;
         std::optional<runtime::Clip> clip =
             runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120)});

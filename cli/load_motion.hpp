@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "runtime/clip.hpp"
 
@@ -28,13 +29,20 @@ struct Loaded {
 // "hal: error: ..." lines): diagnostics (status 1), or a usage or I/O problem
 // (status 2), stored in `status`. Reports nothing else, and touches no other
 // stream, so calls on different threads with different streams are safe.
+// With `json` (--format=json), each problem is also one JSON object appended
+// there (render_json, render_plain_error_json), and diagnostics go there only.
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
-                                  std::ostream& reports = std::cerr);
+                                  std::ostream& reports = std::cerr, std::vector<std::string>* json = nullptr);
 
 // What is wrong with a --rate value ("--rate must be above 0 and at most
 // 1000000"), or an empty string when it is usable. load_motion checks the
 // rate it is given; commands check it first when they have work to skip.
 std::string rate_problem(double rate);
+
+// What is wrong with an analysis's --cutoff for a capture at `rate` frames
+// per second ("--cutoff 100 Hz is not below the Nyquist frequency of
+// 'x.bvh', 60 Hz at 120 fps: it would filter nothing"), or an empty string.
+std::string cutoff_problem(double cutoff_hz, double rate, const std::string& input);
 
 // The format a path's extension names (any case), if any.
 std::optional<Format> format_of(const std::string& path);

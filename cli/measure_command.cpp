@@ -14,9 +14,11 @@
 #include <memory>
 #include <sstream>
 
+#include "analyzer/curves.hpp"
 #include "cli/commands.hpp"
 #include "cli/figure_output.hpp"
 #include "cli/load_motion.hpp"
+#include "diagnostics/closest_name.hpp"
 #include "diagnostics/render.hpp"
 #include "figures/cvi_graph.hpp"
 #include "figures/views_chart.hpp"
@@ -42,7 +44,7 @@ struct CviCommandOptions {
 };
 
 struct ViewsCommandOptions {
-    std::string input, joints = "lfemur,rfemur,ltibia,rtibia,lfoot,rfoot", output, format = "text";
+    std::string input, joints, output, format = "text";  // joints empty: the legs' (analyzer::leg_joints)
     RingArguments ring;
     LoadOptions load;
 };
@@ -96,7 +98,11 @@ std::optional<std::vector<measures::ViewFunction>> view_functions(const runtime:
                                                                   std::string& error) {
     const int index = motion.skeleton.find(joint);
     if (index < 0) {
-        error = fmt::format("unknown joint '{}'", joint);
+        std::vector<std::string> names;
+        for (const runtime::Joint& j : motion.skeleton.joints) names.push_back(j.name);
+        std::optional<std::string> guess = closest_name(joint, names);
+        error = guess ? fmt::format("unknown joint '{}' (did you mean '{}'?)", joint, *guess)
+                      : fmt::format("unknown joint '{}'", joint);
         return std::nullopt;
     }
     std::vector<measures::ViewFunction> views;
@@ -188,8 +194,8 @@ int run_views(const ViewsCommandOptions& o) {
         render_plain_error(std::cerr, problem);
         return status_usage;
     }
-    const std::vector<std::string> joints = split_joints(o.joints);
-    if (joints.empty()) {
+    std::vector<std::string> joints = split_joints(o.joints);
+    if (joints.empty() && !o.joints.empty()) {
         render_plain_error(std::cerr, "--joints names no joint");
         return status_usage;
     }
@@ -198,6 +204,16 @@ int run_views(const ViewsCommandOptions& o) {
     std::optional<Loaded> loaded = load_capture(o.input, o.load, status);
     if (!loaded) return status;
     const runtime::Motion& motion = loaded->motion;
+    if (joints.empty()) {  // the legs' hips, knees and ankles, found from the skeleton's shape
+        const std::vector<analyzer::LegJoints> legs = analyzer::leg_joints(motion.skeleton);
+        for (int analyzer::LegJoints::*which : {&analyzer::LegJoints::hip, &analyzer::LegJoints::knee,
+                                                &analyzer::LegJoints::ankle})
+            for (const analyzer::LegJoints& leg : legs) joints.push_back(motion.skeleton.joints[leg.*which].name);
+        if (joints.empty()) {
+            render_plain_error(std::cerr, fmt::format("'{}' has no legs to measure: name joints with --joints", o.input));
+            return status_usage;
+        }
+    }
     const double rate = motion.clip.rate();
     Scene scene = make_scene(motion, o.ring);
     std::vector<figures::ViewsRow> rows;
@@ -270,7 +286,7 @@ void add_ring_options(CLI::App* sub, RingArguments& ring, LoadOptions& load) {
                     "The ring's radius in the capture's units (default: 0, 3 × the largest extent of the motion's box)")
         ->type_name("R");
     sub->add_option("--height", ring.height, "The cameras' height above the box's centre (default: 0)")->type_name("H");
-    sub->add_option("--asf", load.asf, "The skeleton of an AMC input (default: the .asf beside it)");
+    sub->add_option("--asf", load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
 }
 
 constexpr const char* exit_footer = "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.";
@@ -286,15 +302,15 @@ void add_measure_command(CLI::App& app, int& status) {
     auto cvi = std::make_shared<CviCommandOptions>();
     CLI::App* c = measure->add_subcommand(
         "cvi", "One joint seen by a ring of cameras: its states per view, view-invariance and compactness, drawn");
-    c->add_option("input", cvi->input, "A .bvh or .amc file")->required();
-    c->add_option("--joint", cvi->joint, "The joint (e.g. rtibia, LeftKnee)")->required();
+    c->add_option("input", cvi->input, "A .bvh or .amc file")->required()->type_name("FILE");
+    c->add_option("--joint", cvi->joint, "The joint (e.g. rtibia, LeftKnee)")->required()->type_name("NAME");
     c->add_option("--representation", cvi->representation,
                   "internal (default: the projected joint angle) or external (curvature of the projected point)")
         ->check(CLI::IsMember({"internal", "external"}));
     c->add_option("--states", cvi->states, "State system: 4 (B G R Y, default) or 2 (rising, falling)")
         ->check(CLI::IsMember({2, 4}));
     add_ring_options(c, cvi->ring, cvi->load);
-    c->add_option("-o,--output", cvi->output, "The figure: a .svg or .png file")->required();
+    c->add_option("-o,--output", cvi->output, "The figure: a .svg or .png file")->required()->type_name("FIG");
     c->add_option("--format", cvi->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
     c->footer(fmt::format(
         "The figure (the paper's Fig. 4): time across, one row per camera, a colour per state; the\n"
@@ -310,12 +326,14 @@ void add_measure_command(CLI::App& app, int& status) {
     auto views = std::make_shared<ViewsCommandOptions>();
     CLI::App* v = measure->add_subcommand(
         "views", "External vs internal representation over joints: mean view-invariance and compactness");
-    v->add_option("input", views->input, "A .bvh or .amc file")->required();
+    v->add_option("input", views->input, "A .bvh or .amc file")->required()->type_name("FILE");
     v->add_option("--joints", views->joints,
-                  "Comma-separated joints (default: lfemur,rfemur,ltibia,rtibia,lfoot,rfoot, CMU's hips, knees, ankles)")
+                  "Comma-separated joints (default: the hips, knees and ankles, found from the skeleton's shape as\n"
+                  "hal analyze --dof lower-body finds the legs: lfemur,rfemur,ltibia,rtibia,lfoot,rfoot for CMU)")
         ->type_name("J,J,...");
     add_ring_options(v, views->ring, views->load);
-    v->add_option("-o,--output", views->output, "Also draw the comparison (the paper's Fig. 5): a .svg or .png file");
+    v->add_option("-o,--output", views->output, "Also draw the comparison (the paper's Fig. 5): a .svg or .png file")
+        ->type_name("FIG");
     v->add_option("--format", views->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
     v->footer(fmt::format(
         "For each joint and representation, the mean view-invariance and the mean compactness (segments per\n"

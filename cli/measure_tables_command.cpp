@@ -211,7 +211,7 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
     sub->add_option("--skip", o.skip,
                     "Drop the first N frames of every input (CMU's daz-friendly BVHs start with a T-pose frame)")
         ->type_name("N");
-    sub->add_option("-o,--output", o.output, "Write the table here (default: standard output)")->type_name("OUT");
+    sub->add_option("-o,--output", o.output, "Write the table here (default: standard output)")->type_name("FILE");
 }
 
 }  // namespace

@@ -1,14 +1,19 @@
 // hal roundtrip CAPTURE: analyze -> compile -> compare with the original,
 // unfiltered capture (compiler/roundtrip.hpp). Prints the errors per DOF and
-// overall, the atom rate and the script's size next to the file's.
+// overall (cli/error_report.hpp, as hal diff does), the atom rate and the
+// script's size next to the file's.
 #include <fmt/format.h>
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/error_report.hpp"
 #include "cli/io.hpp"
 #include "cli/load_motion.hpp"
 #include "cli/write_motion.hpp"
@@ -28,8 +33,6 @@ struct RoundtripOptions {
     analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
 };
 
-const char* kind_name(checked::ChannelKind k) { return k == checked::ChannelKind::rotation ? "rotation" : "translation"; }
-
 void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
                 std::uintmax_t file_bytes) {
     const metrics::MotionError& e = r.error;
@@ -43,38 +46,18 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
     std::cout << fmt::format("script     {} bytes, {:.3g}% of the file's {} bytes\n", r.script.size(),
                              100.0 * static_cast<double>(r.script.size()) / static_cast<double>(file_bytes), file_bytes);
     std::cout << fmt::format("atoms      {} ({:.3g} per DOF-second)\n", r.total_atoms, r.atoms_per_dof_second());
-    std::cout << fmt::format("angles     mean {:.3f} deg, max {:.3f} deg\n", e.mean_angle, e.max_angle);
-    std::cout << fmt::format("positions  mean {:.4g}, p99 {:.4g}, max {:.4g} units ({:.3g}%, {:.3g}%, {:.3g}% of the "
-                             "skeleton's size {:.4g})\n",
-                             e.mean_position, e.p99_position, e.max_position, 100 * e.mean_position / e.height,
-                             100 * e.p99_position / e.height, 100 * e.max_position / e.height, e.height);
-    std::size_t width = 5;
-    for (const metrics::DofError& d : e.dofs) width = std::max(width, d.track.size());
-    std::cout << fmt::format("{:<{}}  atoms      mean       max  unit\n", "track", width);
-    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
-        const metrics::DofError& d = e.dofs[i];
-        std::cout << fmt::format("{:<{}}  {:>5}  {:>8.4f}  {:>8.4f}  {}\n", d.track, width, r.atoms[i], d.mean, d.max,
-                                 d.kind == checked::ChannelKind::rotation ? "deg" : "units");
-    }
+    print_error_text(std::cout, e, &r.atoms);
 }
 
 void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
                 std::uintmax_t file_bytes) {
-    const metrics::MotionError& e = r.error;
     std::cout << fmt::format(
         "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},"
         "\"min_speed_swing\":{},\"hold_speed\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},\"atoms_per_dof_second\":{},"
-        "\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"p99_position\":{},\"max_position\":{},"
-        "\"height\":{},\"dofs\":[",
+        "{}}}\n",
         json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, o.ends, o.analysis.lowpass.cutoff_hz,
         o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, o.analysis.holds.speed, r.script.size(), file_bytes, r.total_atoms,
-        r.atoms_per_dof_second(), e.mean_angle, e.max_angle, e.mean_position, e.p99_position, e.max_position, e.height);
-    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
-        const metrics::DofError& d = e.dofs[i];
-        std::cout << fmt::format("{}{{\"track\":{},\"kind\":\"{}\",\"atoms\":{},\"mean\":{},\"max\":{}}}", i ? "," : "",
-                                 json_quote(d.track), kind_name(d.kind), r.atoms[i], d.mean, d.max);
-    }
-    std::cout << "]}\n";
+        r.atoms_per_dof_second(), error_json_members(r.error, &r.atoms));
 }
 
 // The analysis options' values, checked as hal analyze checks them; an empty
@@ -88,36 +71,51 @@ std::string check_analysis(const analyzer::AnalyzeOptions& a) {
     return {};
 }
 
-int run_roundtrip(RoundtripOptions& o) {
+// With --format=json, the problems are also JSON objects in `problems`
+// (printed by the caller as check --format=json prints a file).
+int run_roundtrip(RoundtripOptions& o, std::vector<std::string>& problems) {
+    const bool json = o.format == "json";
+    auto fail = [&](const std::string& message) {
+        render_plain_error(std::cerr, message);
+        if (!json) return;
+        std::ostringstream object;
+        render_plain_error_json(object, o.input, message);
+        problems.push_back(object.str());
+    };
     if (std::string problem = check_analysis(o.analysis); !problem.empty()) {
-        render_plain_error(std::cerr, problem);
+        fail(problem);
         return status_usage;
     }
     if (o.rate_given) {
         if (std::string problem = rate_problem(o.rate); !problem.empty()) {
-            render_plain_error(std::cerr, problem);
+            fail(problem);
             return status_usage;
         }
         o.load.rate = o.rate;
     }
     if (!o.output.empty() && format_of(o.output) != Format::bvh) {
-        render_plain_error(std::cerr, fmt::format("'{}': the compiled motion is written as a .bvh file", o.output));
+        fail(fmt::format("'{}': the compiled motion is written as a .bvh file", o.output));
         return status_usage;
     }
     int status;
-    std::optional<Loaded> loaded = load_motion(o.input, o.load, status);
+    std::optional<Loaded> loaded = load_motion(o.input, o.load, status, std::cerr, json ? &problems : nullptr);
     if (!loaded) return status;
     const runtime::Motion& capture = loaded->motion;
     if (loaded->format == Format::asf || capture.clip.frames < 2) {
-        render_plain_error(std::cerr, fmt::format("'{}' has no motion to round-trip (at least 2 frames)", o.input));
+        fail(fmt::format("'{}' has no motion to round-trip (at least 2 frames)", o.input));
         return loaded->format == Format::asf ? status_usage : status_diagnostics;
+    }
+    if (std::string problem = cutoff_problem(o.analysis.lowpass.cutoff_hz, capture.clip.rate(), o.input);
+        !problem.empty()) {
+        fail(problem);
+        return status_usage;
     }
     std::vector<analyzer::Dof> dofs;
     if (!o.dofs.empty()) {
         std::string error;
         std::optional<std::vector<analyzer::Dof>> selected = analyzer::select_dofs(capture.skeleton, o.dofs, error);
         if (!selected || selected->empty()) {
-            render_plain_error(std::cerr, selected ? fmt::format("--dof '{}' selects no channel", o.dofs)
+            fail(selected ? fmt::format("--dof '{}' selects no channel", o.dofs)
                                                    : fmt::format("--dof: {}", error));
             return status_usage;
         }
@@ -144,10 +142,10 @@ void add_roundtrip_command(CLI::App& app, int& status) {
     auto options = std::make_shared<RoundtripOptions>();
     CLI::App* sub = app.add_subcommand(
         "roundtrip", "Analyze a capture, compile the script back, and measure what survived the trip");
-    sub->add_option("input", options->input, "A .bvh or .amc file")->required();
-    sub->add_option("-o,--output", options->output, "Also write the compiled motion to this .bvh file");
-    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)");
-    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)");
+    sub->add_option("input", options->input, "A .bvh or .amc file")->required()->type_name("FILE");
+    sub->add_option("-o,--output", options->output, "Also write the compiled motion to this .bvh file")->type_name("FILE");
+    sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
+    CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--method", options->method, "Synthesis: smooth (default) or paper")->check(CLI::IsMember({"paper", "smooth"}));
     sub->add_option("--dof", options->dofs, "DOFs to analyse (as for hal analyze; default: all)")->type_name("SELECTION");
     sub->add_option("--cutoff", options->analysis.lowpass.cutoff_hz,
@@ -176,7 +174,14 @@ void add_roundtrip_command(CLI::App& app, int& status) {
                 analyzer::default_hold_speed));
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
-        status = run_roundtrip(*options);
+        std::vector<std::string> problems;
+        status = run_roundtrip(*options, problems);
+        if (!problems.empty()) {  // --format=json: the JSON carries every error, as check's does
+            std::cout << fmt::format("{{\"file\":{},\"errors\":{},\"diagnostics\":[", json_quote(options->input),
+                                     problems.size());
+            for (std::size_t i = 0; i < problems.size(); ++i) std::cout << (i ? "," : "") << problems[i];
+            std::cout << "]}\n";
+        }
     });
 }
 

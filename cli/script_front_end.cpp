@@ -8,6 +8,7 @@
 #include "cli/io.hpp"
 #include "cli/mirror_rules.hpp"
 #include "cli/skeleton_channels.hpp"
+#include "diagnostics/error_budget.hpp"
 #include "diagnostics/render.hpp"
 #include "grammar/skeleton_check.hpp"
 
@@ -39,6 +40,10 @@ std::optional<runtime::Skeleton> check_skeleton(const compose::Program& program,
     } else {
         std::string why;
         skeleton = load_skeleton(path->string(), why);
+        if (!skeleton && why == "no such file")  // where it looked, from the current folder
+            why += fmt::format(" '{}'{}", path->lexically_normal().generic_string(),
+                               module.file->path() == "<stdin>" ? " (a script on standard input looks from the current folder)"
+                                                                : "");
         if (skeleton) check_tracks_against(module.ast, *module.file, channels_of(*skeleton), found);
         else skeleton_unusable(*skeleton_line(module.ast), *module.file, why, found);
     }
@@ -86,7 +91,7 @@ void check_compilable(FrontEnd& front, const std::string& name) {
             if (!track || !boost::get<ast::WordBody>(&track->head.body)) continue;
             const ast::TrackName& track_name = track->head.name;
             Diagnostic& d = front.diagnostics.error(
-                "E070", front.file().span_of(track_name.joint),
+                "E070", Span{front.file().span_of(track_name.joint).begin, front.file().span_of(track_name.channel).end},
                 fmt::format("track '{}.{}' is qualitative: a word alone cannot be compiled", track_name.joint,
                             track_name.channel));
             d.notes.push_back({"give it atoms (KINETEME DURATION DISPLACEMENT) or a constant value (= VALUE)", std::nullopt});
@@ -131,8 +136,18 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
     return flat;
 }
 
+bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
+                        const compiler::CompileOptions& options, double max_frames, std::string_view hint) {
+    const double frames = compiler::output_frames(flat, flat.actions.front(), options);
+    if (frames <= max_frames) return true;
+    render_plain_error(std::cerr, fmt::format("'{}': action '{}' would compile to {:.0f} frames at {} fps: more than {:.0f}{}",
+                                              script_path, flat.actions.front().name, frames,
+                                              options.rate > 0 ? options.rate : flat.rate, max_frames, hint));
+    return false;
+}
+
 int report_diagnostics(const FrontEnd& front) {
-    std::vector<Diagnostic> sorted = front.diagnostics.sorted();
+    std::vector<Diagnostic> sorted = capped(front.diagnostics.sorted());
     for (const Diagnostic& d : sorted) render_text(std::cerr, front.file(), d);
     std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
     return status_diagnostics;

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "compiler/compile.hpp"
 #include "compose/expand.hpp"
 #include "compose/program.hpp"
 #include "diagnostics/diagnostic.hpp"
@@ -49,6 +50,14 @@ std::optional<checked::Script> flat_script(FrontEnd& front, std::string_view act
 // On failure reports and sets `status`.
 std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path,
                                                  const std::string& action, int& status);
+
+// Whether the flat script's action (its first) compiles to at most
+// `max_frames` frames with `options` (compiler::output_frames). If not, says
+// so before anything is allocated ("'walk.hal': action 'walk' would compile to
+// 4400001 frames at 1000000 fps: more than 1000000", then `hint`) and returns
+// false: the caller exits with status 2.
+bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
+                        const compiler::CompileOptions& options, double max_frames, std::string_view hint = "");
 
 // Prints the diagnostics (sorted, on standard error) and "hal: N errors";
 // returns status_diagnostics.

@@ -12,10 +12,12 @@
 
 namespace hal::cli {
 
-int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source) {
+int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
+                 const std::string& asf) {
     std::string text;
     if (format == Format::amc) {
-        text = runtime::write_amc(motion.skeleton, motion.clip);
+        text = runtime::write_amc(motion.skeleton, motion.clip,
+                                  asf.empty() ? std::string() : path_reference(asf, std::filesystem::path(path).parent_path()));
     } else {
         std::string problem;
         std::optional<runtime::Motion> profile = runtime::to_bvh_profile(motion, problem);

@@ -11,7 +11,10 @@ namespace hal::cli {
 
 // Writes `motion` to `path` in `format` (bvh or amc; amc needs an ASF
 // skeleton). Problems go to standard error, naming `source` when the motion
-// cannot be put in the BVH profile. Returns the exit status.
-int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source);
+// cannot be put in the BVH profile. An AMC's header names `asf`, the
+// skeleton's file, as seen from the output's folder (path_reference), when it
+// is given. Returns the exit status.
+int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
+                 const std::string& asf = {});
 
 }  // namespace hal::cli

@@ -78,15 +78,19 @@ void sample(const TrackCurve& curve, double rate, std::size_t frames, double* ou
     }
 }
 
+double output_frames(const checked::Script& script, const checked::Action& action, const CompileOptions& options) {
+    const double rate = options.rate > 0 ? options.rate : script.rate;
+    return std::floor(action_seconds(action, script.rate) * rate + 1e-9) + 1;
+}
+
 runtime::Motion compile_action(const checked::Script& script, const checked::Action& action,
                                const runtime::Skeleton& skeleton, const CompileOptions& options,
                                std::vector<TrackNote>* notes) {
     const double rate = options.rate > 0 ? options.rate : script.rate;
-    const double seconds = action_seconds(action, script.rate);
     runtime::Motion motion{skeleton, {}};
     runtime::Clip& clip = motion.clip;
     clip.frame_time = 1 / rate;
-    clip.frames = static_cast<std::size_t>(std::floor(seconds * rate + 1e-9)) + 1;
+    clip.frames = static_cast<std::size_t>(output_frames(script, action, options));
     clip.channels = skeleton.channel_count();
     clip.values.assign(clip.frames * clip.channels, 0.0);
     // rest values

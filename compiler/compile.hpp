@@ -65,6 +65,17 @@ TrackCurve track_curve(const checked::Track& track, double script_rate, const Co
 // tracks' total is what counts.
 double action_seconds(const checked::Action& action, double script_rate);
 
+// How many frames compile_action makes of `action`: floor(duration × rate)
+// + 1 (rate: options.rate, or the script's when 0). A double, so that a huge
+// script or rate is counted rather than overflowed: callers check it against
+// a limit before compiling (hal compile --max-frames, default_max_frames).
+double output_frames(const checked::Script& script, const checked::Action& action, const CompileOptions& options);
+
+// The commands' limit on a compiled motion's frames (overridable with hal
+// compile --max-frames): 1,000,000 frames, 2.3 hours at 120 fps, about 0.5 GB
+// of samples for a 66-channel skeleton.
+inline constexpr double default_max_frames = 1e6;
+
 // Compiles `action` of `script` onto `skeleton`. Contract: every track is on
 // the skeleton (column_of succeeds) and none is qualitative. The clip has
 // floor(duration × rate) + 1 frames (duration: action_seconds), frame f at

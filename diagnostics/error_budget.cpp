@@ -15,4 +15,11 @@ Diagnostic& ErrorBudget::error(std::string code, Span span, std::string message)
     return diagnostics_.error(std::move(code), span, std::move(message));
 }
 
+std::vector<Diagnostic> capped(std::vector<Diagnostic> sorted, std::size_t limit) {
+    if (sorted.size() <= limit || limit == 0) return sorted;
+    sorted.resize(limit);
+    sorted.back().notes.push_back({fmt::format("stopped after {} problems", limit), std::nullopt});
+    return sorted;
+}
+
 }  // namespace hal

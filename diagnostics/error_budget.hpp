@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "diagnostics/diagnostic.hpp"
 
@@ -30,5 +31,10 @@ private:
     bool spent_ = false;
     Diagnostic scratch_;
 };
+
+// The first `limit` of `sorted` diagnostics, the last with ErrorBudget's note
+// "stopped after N problems" when there were more: how the notation's
+// problems are capped where they are reported, as the readers cap theirs.
+std::vector<Diagnostic> capped(std::vector<Diagnostic> sorted, std::size_t limit = ErrorBudget::default_limit);
 
 }  // namespace hal

@@ -12,22 +12,39 @@ const char* severity_name(Severity s) { return s == Severity::error ? "error" : 
 // The source line of `span`, then an underline: '^' under its first code
 // point, '~' under the rest of it on that line. Tabs in the source are
 // repeated in the underline so the two stay aligned.
+bool is_control(unsigned char c) { return (c < 0x20 && c != '\t') || c == 0x7f; }
+
+// `text` with control bytes (but tabs) written \xNN, so nothing a file holds
+// reaches the terminal raw.
+std::string escaped(std::string_view text) {
+    std::string out;
+    for (char ch : text) {
+        unsigned char c = static_cast<unsigned char>(ch);
+        if (is_control(c)) out += fmt::format("\\x{:02x}", c);
+        else out += ch;
+    }
+    return out;
+}
+
 void render_excerpt(std::ostream& out, const SourceFile& file, Span span) {
     LineColumn at = file.locate(span.begin);
     std::string_view line = file.line_text(at.line);
     std::string gutter = std::to_string(at.line);
     std::string blank(gutter.size(), ' ');
-    out << ' ' << gutter << " | " << line << '\n';
+    out << ' ' << gutter << " | " << escaped(line) << '\n';
 
     std::uint32_t line_begin = file.line_offset(at.line);
     std::size_t before = std::min<std::size_t>(span.begin - line_begin, line.size());
     std::string marks;
     for (std::size_t i = 0; i < before; ++i) {
         unsigned char c = static_cast<unsigned char>(line[i]);
-        if ((c & 0xC0) != 0x80) marks += c == '\t' ? '\t' : ' ';
+        if (is_control(c)) marks += "    ";  // as wide as its \xNN
+        else if ((c & 0xC0) != 0x80) marks += c == '\t' ? '\t' : ' ';
     }
     std::size_t end = std::min<std::size_t>(span.end - line_begin, line.size());
-    std::uint32_t width = end > before ? count_code_points(line.substr(before, end - before)) : 0;
+    std::string_view marked = end > before ? line.substr(before, end - before) : std::string_view();
+    std::uint32_t width = count_code_points(marked);
+    for (char c : marked) width += is_control(static_cast<unsigned char>(c)) ? 3 : 0;
     marks += '^';
     if (width > 1) marks.append(width - 1, '~');
     out << ' ' << blank << " | " << marks << '\n';
@@ -39,16 +56,16 @@ void render_text(std::ostream& out, const SourceFile& rendered, const Diagnostic
     const SourceFile& file = d.file ? *d.file : rendered;
     LineColumn at = file.locate(d.span.begin);
     out << fmt::format("{}:{}:{}: {}[{}]: {}\n", file.path(), at.line, at.column,
-                       severity_name(d.severity), d.code, d.message);
+                       severity_name(d.severity), d.code, escaped(d.message));
     render_excerpt(out, file, d.span);
     for (const Note& note : d.notes) {
         if (note.span) {
             const SourceFile& where = note.file ? *note.file : file;
             LineColumn n = where.locate(note.span->begin);
-            out << fmt::format("{}:{}:{}: note: {}\n", where.path(), n.line, n.column, note.message);
+            out << fmt::format("{}:{}:{}: note: {}\n", where.path(), n.line, n.column, escaped(note.message));
             render_excerpt(out, where, *note.span);
         } else {
-            out << "note: " << note.message << '\n';
+            out << "note: " << escaped(note.message) << '\n';
         }
     }
 }
@@ -95,6 +112,10 @@ void render_json(std::ostream& out, const SourceFile& rendered, const Diagnostic
 
 void render_plain_error(std::ostream& out, const std::string& message) {
     out << "hal: error: " << message << '\n';
+}
+
+void render_plain_error_json(std::ostream& out, const std::string& file, const std::string& message) {
+    out << "{\"file\":" << json_quote(file) << ",\"severity\":\"error\",\"message\":" << json_quote(message) << '}';
 }
 
 }  // namespace hal

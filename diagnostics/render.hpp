@@ -28,6 +28,10 @@ void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d)
 // "hal: error: message" on one line.
 void render_plain_error(std::ostream& out, const std::string& message);
 
+// The same problem as a JSON object, in the place of a diagnostic (what
+// --format=json prints for it): {"file":..,"severity":"error","message":..}.
+void render_plain_error_json(std::ostream& out, const std::string& file, const std::string& message);
+
 // JSON string literal with the required escapes.
 std::string json_quote(std::string_view text);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "figures/cvi_graph.hpp"
+#include "figures/kineteme_colours.hpp"
 
 namespace hal::figures {
 
@@ -72,7 +73,7 @@ void draw_atom_bars(plot::Canvas& canvas, const checked::Action& action, const s
         double start = 0;
         for (const checked::Atom& a : t.atoms) {
             Rect r = l.bar(i, t.kind, a, start);
-            canvas.fill_rect(r, state_colour(measures::StateSystem::four, static_cast<std::int8_t>(a.kineteme)));
+            canvas.fill_rect(r, kineteme_colour(a.kineteme));
             start += a.frames;
         }
     }
@@ -80,9 +81,13 @@ void draw_atom_bars(plot::Canvas& canvas, const checked::Action& action, const s
 
     double x = l.legend.x;
     const double y = l.legend.y + 8;
-    const char* names[] = {"B (+v, +a): blue", "G (+v, −a): green", "R (−v, −a): red", "Y (−v, +a): yellow"};
-    for (int k = 0; k < 4; ++k) {
-        canvas.fill_rect({x, y - 5, 14, 10}, state_colour(measures::StateSystem::four, static_cast<std::int8_t>(k)));
+    const char* names[] = {"B (+v, +a): blue", "G (+v, −a): green", "R (−v, −a): red", "Y (−v, +a): yellow",
+                           "H (hold): grey"};
+    bool holds = false;
+    for (const checked::Track& t : action.tracks)
+        for (const checked::Atom& a : t.atoms) holds = holds || a.kineteme == Kineteme::H;
+    for (int k = 0; k < (holds ? 5 : 4); ++k) {
+        canvas.fill_rect({x, y - 5, 14, 10}, kineteme_colour(static_cast<Kineteme>(k)));
         canvas.text({x + 18, y}, names[k], {9, plot::black, HAlign::start, VAlign::middle});
         x += 18 + canvas.text_width(names[k], 9) + 16;
     }

@@ -1,8 +1,9 @@
 // The compact representation of an action's tracks as bars, like the
 // paper's Figs. 9-10: one row per track (labelled joint.channel), and in it
 // one bar per atom, from the atom's start to its end on a time axis in
-// seconds (length = duration), coloured by its kineteme (cvi_graph.hpp's
-// four-state colours: B blue, G green, R red, Y yellow), its thickness
+// seconds (length = duration), coloured by its kineteme (kineteme_colours.hpp:
+// B blue, G green, R red, Y yellow, H grey; H is in the legend when the
+// action has a hold), its thickness
 // proportional to |displacement|: the largest |displacement| of the figure's
 // rotation tracks fills 85% of a row, and so for translation tracks
 // separately (they are in other units); the legend states both scales. A bar

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figures/kineteme_colours.hpp"
 #include "plot/palette.hpp"
 
 namespace hal::figures {
@@ -19,13 +20,9 @@ using plot::VAlign;
 
 Colour state_colour(measures::StateSystem system, std::int8_t state) {
     if (system == measures::StateSystem::four) {
-        switch (state) {
-        case 0: return rgb(0x0072B2);  // B blue
-        case 1: return rgb(0x009E73);  // G green
-        case 2: return rgb(0xD55E00);  // R red
-        case 3: return rgb(0xF0E442);  // Y yellow
-        default: return no_state_colour;
-        }
+        // B blue, G green, R red, Y yellow: the kinetemes' palette (kineteme_colours.hpp)
+        if (state >= 0 && state <= 3) return kineteme_colour(static_cast<Kineteme>(state));
+        return no_state_colour;
     }
     switch (state) {
     case 0: return rgb(0x0072B2);  // rising

@@ -4,6 +4,7 @@
 
 #include <cstring>
 
+#include "diagnostics/closest_name.hpp"
 #include "grammar/statement.hpp"
 
 namespace hal {
@@ -243,6 +244,12 @@ private:
         } else if (!error && !timed && !line.duration.number.empty()) {
             syntax_error(line.duration.number.data(), end,
                          "a modifier (repeat, mirror, phase, speed, duration or amplitude)");
+            std::optional<std::string> guess = closest_name(line.name, {"transition", "hold"});
+            diagnostics_.back().notes.push_back(
+                {guess ? fmt::format("did you mean '{}'?", *guess)
+                       : fmt::format("to play '{}' for a given time, write 'duration {}{}'", line.name,
+                                     line.duration.number, line.duration.unit),
+                 std::nullopt});
             error = grammar::SyntaxError{};
         }
         if (error || !finish(p, end, line.comment, "a modifier (repeat, mirror, phase, speed, duration or amplitude)")) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "diagnostics/closest_name.hpp"
+#include "grammar/channel.hpp"
 
 namespace hal {
 namespace {
@@ -45,6 +46,7 @@ void check_tracks_against(const ast::Script& script, const SourceFile& file, con
                     d.notes.push_back({fmt::format("did you mean '{}'?", *guess), std::nullopt});
                 continue;
             }
+            if (!channel_kind(name.channel)) continue;  // not a channel at all: the checker's E032 says so
             const std::vector<std::string>& channels = found->second;
             auto same = [&](const std::string& c) { return equals_ignoring_case(c, name.channel); };
             if (std::none_of(channels.begin(), channels.end(), same))

@@ -261,13 +261,13 @@ bool Canvas::write(const std::string& path, std::string& error, double pixels_pe
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out) {
-            error = "cannot write '" + temporary + "': " + std::strerror(errno);
+            error = "cannot write '" + path + "': " + std::strerror(errno);
             return false;
         }
         out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
         out.flush();
         if (!out) {
-            error = "cannot write '" + temporary + "': write error";
+            error = "cannot write '" + path + "': write error";
             std::remove(temporary.c_str());
             return false;
         }

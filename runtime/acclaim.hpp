@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "diagnostics/diagnostic.hpp"
 #include "diagnostics/source_file.hpp"
@@ -35,11 +36,16 @@ struct AmcReadOptions {
 std::optional<Clip> read_amc(const SourceFile& file, const Skeleton& skeleton,
                              Diagnostics& diagnostics, const AmcReadOptions& options = {});
 
-// AMC text for `clip` over an ASF skeleton: "#!OML:ASF" (the skeleton keeps
-// no ASF name), :FULLY-SPECIFIED, :DEGREES, frames numbered from 1, one line
+// AMC text for `clip` over an ASF skeleton: "#!OML:ASF", followed by a space
+// and `asf` when it is given (the skeleton's file, as CMU's files name it:
+// hal info finds it there), :FULLY-SPECIFIED, :DEGREES, frames numbered from 1, one line
 // per bone with dof in joint order (the root first, in :root order), values
 // with up to 6 decimals and no trailing zeros, LF. read_amc gives the values
 // back within 0.5e-6. Contract: skeleton.source == Source::asf.
-std::string write_amc(const Skeleton& skeleton, const Clip& clip);
+std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf = {});
+
+// The skeleton file an AMC's first line names ("#!OML:ASF PATH", as CMU's
+// files and write_amc have it), or an empty string.
+std::string amc_header_asf(std::string_view amc_text);
 
 }  // namespace hal::runtime

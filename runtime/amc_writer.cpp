@@ -9,9 +9,10 @@
 #include "runtime/value_text.hpp"
 
 namespace hal::runtime {
-std::string write_amc(const Skeleton& skeleton, const Clip& clip) {
-    // The skeleton does not keep the ASF's name or path: the header names none.
-    std::string out = "#!OML:ASF\n:FULLY-SPECIFIED\n:DEGREES\n";
+std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf) {
+    std::string out = "#!OML:ASF";
+    if (!asf.empty()) out += " " + std::string(asf);
+    out += "\n:FULLY-SPECIFIED\n:DEGREES\n";
     std::vector<std::size_t> offsets = skeleton.channel_offsets();
     for (std::size_t f = 0; f < clip.frames; ++f) {
         fmt::format_to(std::back_inserter(out), "{}\n", f + 1);
@@ -28,6 +29,18 @@ std::string write_amc(const Skeleton& skeleton, const Clip& clip) {
         }
     }
     return out;
+}
+
+std::string amc_header_asf(std::string_view text) {
+    constexpr std::string_view tag = "#!OML:ASF";
+    std::string_view line = text.substr(0, text.find('\n'));
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.substr(0, tag.size()) != tag) return {};
+    line.remove_prefix(tag.size());
+    auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
+    while (!line.empty() && blank(line.back())) line.remove_suffix(1);
+    return std::string(line);
 }
 
 }  // namespace hal::runtime

@@ -46,10 +46,12 @@ std::vector<Pose> poses(const Motion& motion) {
     return result;
 }
 
-double skeleton_height(const Skeleton& skeleton) {
+double skeleton_height(const Skeleton& skeleton) { return rest_extent(skeleton).maxCoeff(); }
+
+Eigen::Vector3d rest_extent(const Skeleton& skeleton) {
     Pose rest;
     ForwardKinematics(skeleton).pose(nullptr, rest);
-    if (rest.joints.empty()) return 0;
+    if (rest.joints.empty()) return Eigen::Vector3d::Zero();
     Eigen::Vector3d lo = rest.joints[0], hi = rest.joints[0];
     auto extend = [&](const Eigen::Vector3d& p) {
         lo = lo.cwiseMin(p);
@@ -57,7 +59,7 @@ double skeleton_height(const Skeleton& skeleton) {
     };
     for (const auto& p : rest.joints) extend(p);
     for (const auto& p : rest.end_sites) extend(p);
-    return (hi - lo).maxCoeff();
+    return hi - lo;
 }
 
 }  // namespace hal::runtime

@@ -39,4 +39,10 @@ std::vector<Pose> poses(const Motion& motion);
 // against.
 double skeleton_height(const Skeleton& skeleton);
 
+// The box holding the rest pose (joints and end sites): its size along X, Y
+// and Z; zero for a skeleton without joints. Y is up (BVH and CMU's ASF), so
+// extent.y() is the height a person standing in the rest pose has (hal info's
+// "height"), and the larger of x and z its span across (a T-pose's arm span).
+Eigen::Vector3d rest_extent(const Skeleton& skeleton);
+
 }  // namespace hal::runtime

@@ -39,6 +39,7 @@ add_executable(hal_unit_tests
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
   unit/mirror_test.cpp
+  unit/motion_diff_test.cpp
   unit/motion_error_test.cpp
   unit/opensim_mot_test.cpp
   unit/paper_synthesis_test.cpp
@@ -59,10 +60,14 @@ add_executable(hal_unit_tests
   unit/source_file_test.cpp
   unit/synthetic_truth_test.cpp
   unit/track_builder_test.cpp
+  unit/track_plot_test.cpp
   unit/unwrap_test.cpp
-  unit/view_invariance_test.cpp)
+  unit/view_invariance_test.cpp
+  unit/viewer_page_test.cpp
+  unit/cli_io_test.cpp
+  ${CMAKE_SOURCE_DIR}/cli/io.cpp)  # the commands' file helpers (cli/io.hpp), tested alone
 target_link_libraries(hal_unit_tests PRIVATE hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
-  hal_figures hal_metrics hal_measures GTest::gtest GTest::gtest_main)
+  hal_figures hal_metrics hal_measures hal_viewer GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   HAL_FORMATS_DIR="${CMAKE_SOURCE_DIR}/tests/formats"
@@ -100,6 +105,16 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.diagnostics_examples
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostics_examples.py
           $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_BINARY_DIR}/diagnostics_examples)
+# Every hal command line the documents show names a subcommand and options that hal has
+# (tests/docs/check_doc_commands.py); and the check finds each kind of mistake in bad_commands.md.
+file(GLOB documents ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/DEVELOPERS.md ${CMAKE_SOURCE_DIR}/docs/*.md)
+add_test(NAME docs.commands
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_commands.py $<TARGET_FILE:hal> ${documents})
+set_tests_properties(docs.commands PROPERTIES FAIL_REGULAR_EXPRESSION "no such subcommand|has no option|--help' fails")
+add_test(NAME docs.commands_are_checked
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_commands.py
+          -DHAL=$<TARGET_FILE:hal> -DDOCUMENT=${CMAKE_CURRENT_SOURCE_DIR}/docs/bad_commands.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/expect_doc_command_problems.cmake)
 
 # ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
 # agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by
@@ -108,8 +123,7 @@ add_test(NAME docs.diagnostics_examples
 find_program(HAL_BLENDER blender DOC "Blender, for the interop tests")
 find_program(HAL_ASSIMP assimp DOC "Assimp's command-line tool, for the interop tests")
 find_program(HAL_NODE node DOC "Node.js, for the interop tests (three.js)")
-set(HAL_NODE_MODULES "$ENV{HOME}/.cache/hal/node/node_modules" CACHE PATH
-    "node_modules holding three.js for the interop tests (.ci/install-deps puts it there)")
+# HAL_NODE_MODULES: the top-level CMakeLists.txt
 if(HAL_BLENDER AND HAL_ASSIMP AND HAL_NODE AND EXISTS ${HAL_NODE_MODULES}/three/package.json)
   set(interop_default ON)
 else()
@@ -122,4 +136,23 @@ if(HAL_INTEROP)
 else()
   message(STATUS "Interop tests (label interop) are off: install blender, assimp-utils, nodejs and npm "
                  "(.ci/install-deps) and configure with -DHAL_INTEROP=ON")
+endif()
+
+# ---- browser: hal view's pages in headless Chromium (tests/browser/, label
+# browser, docs/view.md). ON by default when chromium, node, playwright-core
+# and three.js are all installed (decided at the first configure of a build
+# directory); ON requires them.
+find_program(HAL_CHROMIUM chromium DOC "Chromium, for the browser tests")
+if(HAL_CHROMIUM AND HAL_NODE AND EXISTS ${HAL_NODE_MODULES}/playwright-core/package.json AND HAL_VIEW_HAS_THREE)
+  set(browser_default ON)
+else()
+  set(browser_default OFF)
+endif()
+option(HAL_BROWSER "Browser tests of hal view in headless Chromium (needs chromium, node, npm's playwright-core and three)"
+       ${browser_default})
+if(HAL_BROWSER)
+  add_subdirectory(browser)
+else()
+  message(STATUS "Browser tests (label browser) are off: install chromium, nodejs, npm, three and playwright-core "
+                 "(.ci/install-deps) and configure with -DHAL_BROWSER=ON")
 endif()

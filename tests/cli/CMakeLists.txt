@@ -30,12 +30,28 @@ hal_cli_test(help ARGS --help STATUS 0 STDOUT "Subcommands:.*check.*fmt")
 hal_cli_test(version ARGS --version STATUS 0 STDOUT "^hal 0\\.1")
 hal_cli_test(check_help ARGS check --help STATUS 0 STDOUT "Exit status: 0 all valid, 1 diagnostics, 2 usage")
 hal_cli_test(fmt_help ARGS fmt --help STATUS 0 STDOUT "--in-place.*--check")
-hal_cli_test(no_subcommand ARGS "" STATUS 2 STDERR "subcommand is required")
+hal_cli_test(no_subcommand ARGS "" STATUS 2 STDERR "^hal: error: a subcommand is required \\(see 'hal --help'\\)\n$")
 hal_cli_test(unknown_subcommand ARGS frobnicate STATUS 2
   STDERR "^hal: error: unknown subcommand 'frobnicate' \\(see 'hal --help'\\)\n$")
-hal_cli_test(check_without_files ARGS check STATUS 2 STDERR "files is required")
+hal_cli_test(unknown_subcommand_guess ARGS chek x.hal STATUS 2
+  STDERR "^hal: error: unknown subcommand 'chek' \\(did you mean 'check'\\? see 'hal --help'\\)\n$")
+hal_cli_test(check_without_files ARGS check STATUS 2 STDERR "^hal: error: files is required \\(see 'hal check --help'\\)\n$")
+# CLI11's own errors get hal's prefix and name the subcommand's help; one line each (issue 16, 12)
+hal_cli_test(usage_error_form ARGS check a.hal --bogus STATUS 2
+  STDERR "^hal: error: the following argument was not expected: --bogus \\(see 'hal check --help'\\)\n$")
+hal_cli_test(usage_error_nested ARGS measure cvi STATUS 2
+  STDERR "^hal: error: input is required \\(see 'hal measure cvi --help'\\)\n$")
+hal_cli_test(usage_bad_number ARGS compile x.hal -o y.bvh --rate abc STATUS 2
+  STDERR "^hal: error: could not convert: --rate = abc \\(see 'hal compile --help'\\)\n$")
+# one --help style: a rate is FPS, a file FILE, a name NAME; a flag shows no default
+hal_cli_test(help_no_skeleton_flag ARGS check --help STATUS 0 STDOUT "\n  --no-skeleton +Do not check")
+foreach(command info convert roundtrip)
+  hal_cli_test(help_style_${command} ARGS ${command} --help STATUS 0 STDOUT "FILE REQUIRED.*\n  --asf FILE +.*\n  --rate FPS +")
+endforeach()
+hal_cli_test(help_style_compile ARGS compile --help STATUS 0
+  STDOUT "\n  script FILE REQUIRED .*\n  -o,--output FILE REQUIRED .*\n  --rate FPS +")
 hal_cli_test(check_bad_format ARGS check --format=xml x.hal STATUS 2 STDERR "xml")
-hal_cli_test(fmt_in_place_and_check ARGS fmt -i --check x.hal STATUS 2 STDERR "excludes")
+hal_cli_test(fmt_in_place_and_check ARGS fmt -i --check x.hal STATUS 2 STDERR "^hal: error: [^\n]*excludes[^\n]*\\(see 'hal fmt --help'\\)\n$")
 
 # hal check
 hal_cli_test(check_examples ARGS check ${examples} STATUS 0 STDOUT "^$" STDERR "^$")
@@ -52,10 +68,49 @@ hal_cli_test(check_json_valid ARGS check --format=json ${examples} STATUS 0
 hal_cli_test(check_io_error_wins ARGS check ${src}/tests/lang/e041_b_to_y.hal missing.hal STATUS 2
   STDERR "error\\[E041\\].*cannot read 'missing.hal'.*hal: 1 error in 1 of 2 files")
 hal_cli_test(check_json_after_io_error ARGS check --format=json missing.hal ${src}/tests/lang/e041_b_to_y.hal
-  STATUS 2 STDOUT "^{\"files\":\\[{\"file\":\"[^\"]*e041_b_to_y.hal\",\"errors\":1,.*\\]}\n$"
+  STATUS 2 STDOUT "^{\"files\":\\[{\"file\":\"missing.hal\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"missing.hal\",\"severity\":\"error\",\"message\":\"cannot read 'missing.hal': No such file or directory\"}\\]},{\"file\":\"[^\"]*e041_b_to_y.hal\",\"errors\":1,.*\\]}\n$"
   STDERR "cannot read 'missing.hal'")
+# the JSON carries every error, an unreadable file's too (issue 16, 13)
+hal_cli_test(check_json_missing ARGS check --format=json missing.hal STATUS 2
+  STDOUT "^{\"files\":\\[{\"file\":\"missing.hal\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"missing.hal\",\"severity\":\"error\",\"message\":\"cannot read 'missing.hal': No such file or directory\"}\\]}\\]}\n$"
+  STDERR "^hal: error: cannot read 'missing.hal': No such file or directory\n$")
 hal_cli_test(check_stdin ARGS check - INPUT ${src}/tests/lang/e041_b_to_y.hal STATUS 1
   STDERR "^<stdin>:[0-9]+:[0-9]+: error\\[E041\\]")
+
+# a script on standard input finds its skeleton (and imports) in the current folder (issue 16, 14)
+hal_cli_test(check_stdin_skeleton_here ARGS check - INPUT ${src}/tests/lang/skeleton_unknown_joint_and_channel.hal
+  COPY ${src}/tests/lang/skeletons/mini.bvh skeletons/mini.bvh STATUS 1
+  STDERR "^<stdin>:7:3: error\\[E034\\]: unknown joint 'LeftKne' in skeleton 'skeletons/mini\\.bvh'\n")
+hal_cli_test(check_stdin_skeleton_not_here ARGS check - INPUT ${src}/tests/lang/skeleton_unknown_joint_and_channel.hal
+  STATUS 1 STDERR "^<stdin>:5:10: error\\[E036\\]: cannot use skeleton 'skeletons/mini\\.bvh': no such file 'skeletons/mini\\.bvh' \\(a script on standard input looks from the current folder\\)\n")
+# E036 says where it looked: the script's folder joined with the path (issue 16, 4)
+hal_cli_test(check_skeleton_where_looked ARGS check ${src}/tests/lang/skeleton_missing_file.hal STATUS 1
+  STDERR "^[^\n]*skeleton_missing_file\\.hal:4:10: error\\[E036\\]: cannot use skeleton 'skeletons/none\\.bvh': no such file '${src}/tests/lang/skeletons/none\\.bvh'\n")
+# an analysis's cutoff must be below the capture's Nyquist frequency (issue 16, 14)
+hal_cli_test(analyze_cutoff_above_nyquist ARGS analyze ${src}/tests/cli/captures/swing.bvh --cutoff 100 STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --cutoff 100 Hz is not below the Nyquist frequency of '[^']*swing\\.bvh', 60 Hz at 120 fps: it would filter nothing\n$")
+hal_cli_test(roundtrip_cutoff_at_nyquist ARGS roundtrip ${src}/tests/cli/captures/swing.bvh --cutoff 60 STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --cutoff 60 Hz is not below the Nyquist frequency of '[^']*swing\\.bvh', 60 Hz at 120 fps: it would filter nothing\n$")
+hal_cli_test(analyze_cutoff_below_nyquist ARGS analyze ${src}/tests/cli/captures/swing.bvh --cutoff 59 STATUS 0 STDOUT "^hal 1\n")
+
+# the wrong kind of file is named in one line; control bytes are escaped; the notation's report
+# is capped as the readers' are (issue 16, 5)
+hal_cli_test(check_a_bvh ARGS check ${src}/examples/skeletons/humanoid.bvh STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*humanoid\\.bvh' is a BVH capture, not a script: use hal info or hal analyze\n$")
+hal_cli_test(check_an_amc ARGS check ${src}/tests/cli/captures/amc/step.amc STATUS 2
+  STDERR "^hal: error: '[^']*step\\.amc' is an AMC capture, not a script: use hal info or hal analyze\n$")
+hal_cli_test(check_an_asf ARGS check ${src}/tests/lang/skeletons/mini.asf STATUS 2
+  STDERR "^hal: error: '[^']*mini\\.asf' is an ASF skeleton, not a script: use hal info\n$")
+hal_cli_test(check_binary ARGS check ${CMAKE_CURRENT_SOURCE_DIR}/scripts/binary.hal STATUS 2
+  STDERR "^hal: error: '[^']*binary\\.hal' is not a script: it is not text \\(it holds NUL bytes\\)\n$")
+hal_cli_test(check_control_bytes_escaped ARGS check --no-skeleton ${CMAKE_CURRENT_SOURCE_DIR}/scripts/control.hal STATUS 1
+  STDERR "control\\.hal:5:14: error\\[E001\\]: [^\n]*\n 5 \\|   J1\\.rx 0 \\| B\\\\x01 10f \\+1\n   \\|              \\^~~~\nhal: 1 error\n$")
+hal_cli_test(info_control_bytes_escaped ARGS info ${CMAKE_CURRENT_SOURCE_DIR}/scripts/control.bvh STATUS 1
+  STDERR "^[^\n]*control\\.bvh:4:1: error\\[E115\\]: unexpected end of file: expected 'OFFSET' in joint '\\\\x1b\\[31mHips'\n")
+hal_cli_test(check_capped ARGS check --no-skeleton ${CMAKE_CURRENT_SOURCE_DIR}/scripts/many_errors.hal STATUS 1
+  STDERR "many_errors\\.hal:24:7: error\\[E032\\]: unknown channel 'Xrot'\n[^\n]*\n[^\n]*\nnote: [^\n]*\nnote: stopped after 20 problems\nhal: 20 errors\n$")
+hal_cli_test(info_asf_is_a_bvh ARGS info ${src}/tests/cli/captures/amc/step.amc --asf ${src}/examples/skeletons/humanoid.bvh STATUS 2
+  STDERR "^hal: error: '[^']*humanoid\\.bvh' is a BVH capture, not an ASF skeleton\n$")
 
 # hal fmt
 hal_cli_test(fmt_check_examples ARGS fmt --check ${examples} STATUS 0 STDOUT "^$" STDERR "^$")
@@ -81,6 +136,23 @@ hal_cli_test(info_json ARGS info --format=json ${humanoid} STATUS 0
   STDOUT "^{\"file\":\"[^\"]*humanoid.bvh\",\"format\":\"bvh\",\"joint_count\":21,\"channel_count\":66,\"frames\":1,.*\"joints\":\\[{\"name\":\"Hips\",\"parent\":null,.*}\\]}\n$")
 hal_cli_test(info_asf ARGS info ${src}/tests/lang/skeletons/mini.asf STATUS 0
   STDOUT "format    asf\njoints    3\nchannels  10\nheight    14.5 units \\(0.8184 m\\)")
+# height is the rest pose's extent along Y (up), the T-pose's arm span is the span (issue 16, 9)
+hal_cli_test(info_height_and_span ARGS info ${humanoid} STATUS 0
+  STDOUT "\nduration  0\\.00833333 s\nheight    175 units\nspan      184 units\nskeleton\n")
+hal_cli_test(info_json_height_and_span ARGS info --format=json ${humanoid} STATUS 0
+  STDOUT ",\"height\":175,\"span\":184,\"joints\":")
+hal_cli_test(info_json_malformed ARGS info --format json ${src}/tests/formats/bvh_nan.bvh STATUS 1
+  STDOUT "^{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"line\":20,\"column\":10,\"end_line\":20,\"end_column\":13,\"severity\":\"error\",\"code\":\"E113\",\"message\":\"'NaN' is not a finite number\",\"notes\":\\[\\]}\\]}\n$"
+  STDERR "^$")
+hal_cli_test(info_json_missing ARGS info --format json missing.bvh STATUS 2
+  STDOUT "^{\"file\":\"missing\\.bvh\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"missing\\.bvh\",\"severity\":\"error\",\"message\":\"cannot read 'missing\\.bvh': No such file or directory\"}\\]}\n$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+hal_cli_test(roundtrip_json_malformed ARGS roundtrip --format json ${src}/tests/formats/bvh_nan.bvh STATUS 1
+  STDOUT "^{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"line\":20,\"column\":10,[^\n]*\"code\":\"E113\"[^\n]*}\\]}\n$"
+  STDERR "^$")
+hal_cli_test(roundtrip_json_usage ARGS roundtrip --format json ${src}/tests/cli/captures/swing.bvh --cutoff 90 STATUS 2
+  STDOUT "^{\"file\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[{\"file\":\"[^\"]*swing\\.bvh\",\"severity\":\"error\",\"message\":\"--cutoff 90 Hz is not below the Nyquist frequency of '[^']*swing\\.bvh', 60 Hz at 120 fps: it would filter nothing\"}\\]}\n$"
+  STDERR "^hal: error: --cutoff 90 Hz")
 hal_cli_test(info_malformed ARGS info ${src}/tests/formats/bvh_nan.bvh STATUS 1
   STDERR "bvh_nan.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number")
 hal_cli_test(info_amc_needs_its_asf ARGS info ${src}/tests/formats/amc_nan.amc STATUS 2
@@ -105,7 +177,7 @@ hal_cli_test(compile_bad_output ARGS compile ${src}/examples/walk.hal -o walk.tx
 hal_cli_test(compile_bad_method ARGS compile ${src}/examples/walk.hal -o walk.bvh --method best STATUS 2
   STDERR "best" ABSENT walk.bvh)
 hal_cli_test(compile_qualitative ARGS compile ${scripts}/qualitative.hal -o out.bvh STATUS 1
-  STDERR "qualitative.hal:8:3: error\\[E070\\]: track 'RightHip.Xrotation' is qualitative: a word alone cannot be compiled\n"
+  STDERR "qualitative.hal:8:3: error\\[E070\\]: track 'RightHip.Xrotation' is qualitative: a word alone cannot be compiled\n 8 \\|   RightHip.Xrotation : RYBG\n   \\|   \\^~~~~~~~~~~~~~~~~~\n"
   ABSENT out.bvh)
 hal_cli_test(compile_invalid ARGS compile ${src}/tests/lang/five_errors.hal -o out.bvh STATUS 1
   STDERR "five_errors.hal:[0-9]+:[0-9]+: error" ABSENT out.bvh)
@@ -118,6 +190,40 @@ hal_cli_test(compile_second_action ARGS compile ${scripts}/two_actions.hal -o ou
 hal_cli_test(compile_amc_needs_asf ARGS compile ${src}/examples/walk.hal -o walk.amc STATUS 2
   STDERR "AMC output needs an ASF skeleton" ABSENT walk.amc)
 hal_cli_test(compile_missing ARGS compile missing.hal -o out.bvh STATUS 2 STDERR "missing.hal" ABSENT out.bvh)
+# one rate rule everywhere (load_motion.hpp's rate_problem); a motion's frames are counted before
+# they are allocated, against a limit (issue 16, 1 and 2)
+foreach(rate nan 1e300 2000000 0 -5)
+  hal_cli_test(compile_bad_rate_${rate} ARGS compile ${src}/examples/walk.hal -o walk.bvh --rate ${rate} STATUS 2
+    STDOUT "^$" STDERR "^hal: error: --rate must be above 0 and at most 1000000\n$" ABSENT walk.bvh)
+endforeach()
+hal_cli_test(compile_too_many_frames ARGS compile ${scripts}/too_long.hal -o out.bvh STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*too_long\\.hal': action 'forever' would compile to 1999999999 frames at 120 fps: more than 1000000 \\(--max-frames raises the limit\\)\n$"
+  ABSENT out.bvh)
+hal_cli_test(compile_rate_too_many_frames ARGS compile ${src}/examples/walk.hal -o walk.bvh --rate 1000000 STATUS 2
+  STDERR "^hal: error: '[^']*walk\\.hal': action 'walk' would compile to 4400001 frames at 1000000 fps: more than 1000000 \\(--max-frames raises the limit\\)\n$"
+  ABSENT walk.bvh)
+hal_cli_test(compile_max_frames ARGS compile ${src}/examples/walk.hal -o walk.bvh --max-frames 528 STATUS 2
+  STDERR "would compile to 529 frames at 120 fps: more than 528 " ABSENT walk.bvh)
+hal_cli_test(compile_max_frames_enough ARGS compile ${src}/examples/walk.hal -o walk.bvh --max-frames 529 STATUS 0
+  EXISTS walk.bvh)
+hal_cli_test(compile_bad_max_frames ARGS compile ${src}/examples/walk.hal -o walk.bvh --max-frames 0 STATUS 2
+  STDERR "^hal: error: --max-frames must be at least 1\n$" ABSENT walk.bvh)
+hal_cli_test(plot_too_many_frames ARGS plot ${scripts}/too_long.hal --track LeftKnee -o out.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*too_long\\.hal': action 'forever' would compile to 1999999999 frames at 120 fps: more than 1000000\n$"
+  ABSENT out.svg)
+# a foot far below the ground gets a warning, the motion is still written; the examples stand on
+# the ground (issue 16, 3)
+hal_cli_test(compile_below_ground ARGS compile ${scripts}/underground.hal -o out.bvh STATUS 0 STDOUT "^$"
+  STDERR "^hal: warning: '[^']*underground\\.hal': LeftToe is 99\\.2 units below the ground \\(y = 0\\) at frame 30: does the script give the root its height\\? \\(Hips\\.Yposition = 96 in the skeleton file's first frame\\)\n$"
+  EXISTS out.bvh)
+foreach(example ${examples})
+  get_filename_component(stem ${example} NAME_WE)
+  hal_cli_test(compile_example_on_the_ground_${stem} ARGS compile ${example} -o out.bvh STATUS 0 STDOUT "^$" STDERR "^$"
+    EXISTS out.bvh)
+endforeach()
+# the error names the file asked for, not the temporary sibling written first (issue 16, 6)
+hal_cli_test(compile_cannot_write ARGS compile ${src}/examples/walk.hal -o nodir/x.bvh STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: cannot write 'nodir/x\\.bvh': No such file or directory\n$" ABSENT nodir)
 
 # hal roundtrip: analyze, compile back, compare
 hal_cli_test(roundtrip_help ARGS roundtrip --help STATUS 0 STDOUT "--method.*--format")
@@ -150,6 +256,70 @@ hal_cli_test(roundtrip_bad_output ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/cap
   STDERR "written as a .bvh file" ABSENT back.txt)
 hal_cli_test(roundtrip_malformed ARGS roundtrip ${src}/tests/formats/bvh_nan.bvh STATUS 1 STDERR "bvh_nan.bvh:20:10: error")
 
+# hal diff: two motions of one skeleton compared (docs/error_metrics.md, "hal diff"); tests/cli/diff
+# holds swing.bvh changed in known ways (make_motions.py), check_diff.py parses the JSON and checks
+# the known answers: identical motions 0, a 1° shift exactly 1°, rates, a script against its BVH
+set(diff ${CMAKE_CURRENT_SOURCE_DIR}/diff)
+set(diff_captures ${CMAKE_CURRENT_SOURCE_DIR}/captures)
+set(swing_bvh ${diff_captures}/swing.bvh)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(case identical shifted rates compiled)
+  file(MAKE_DIRECTORY ${work}/diff_json_${case})
+  add_test(NAME cli.diff_json_${case}
+    COMMAND Python3::Interpreter ${diff}/check_diff.py $<TARGET_FILE:hal> ${src} ${work}/diff_json_${case} ${case})
+endforeach()
+hal_cli_test(diff_help ARGS diff --help STATUS 0
+  STDOUT "a MOTION REQUIRED.*b MOTION REQUIRED.*--format.*--dof SELECTION.*--fail-above DEG.*--asf FILE.*--action NAME.*--method.*--ends.*the first joint or channel that differs is named.*Offsets may differ.*common span.*Exit status: 0 compared, 1 an input has problems, the skeletons differ or --fail-above is exceeded,\n2 usage or I/O error\\.")
+hal_cli_test(diff_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*diff")
+hal_cli_test(diff_identical ARGS diff ${swing_bvh} ${swing_bvh} STATUS 0 STDERR "^$"
+  STDOUT "^a +[^\n]*swing\\.bvh \\(120 frames at 120 fps\\)\nb +[^\n]*swing\\.bvh \\(120 frames at 120 fps\\)\ncompared   120 frames at 120 fps, 9 DOFs\nangles     mean 0\\.000 deg, max 0\\.000 deg\npositions  mean 0, p99 0, max 0 units \\(0%, 0%, 0% of the skeleton's size 40\\)\ntrack                   mean       max  unit\nHips\\.Xposition        0\\.0000    0\\.0000  units\n(Hips\\.[XYZ]position +0\\.0000 +0\\.0000  units\n)+(Hips\\.[XYZ]rotation +0\\.0000 +0\\.0000  deg\n)+(LeftKnee\\.[XYZ]rotation +0\\.0000 +0\\.0000  deg\n)+$")
+hal_cli_test(diff_shifted ARGS diff ${swing_bvh} ${diff}/shifted.bvh STATUS 0 STDERR "^$"
+  STDOUT "\ncompared   120 frames at 120 fps, 9 DOFs\nangles     mean 0\\.167 deg, max 1\\.000 deg\npositions  mean 0\\.08727, p99 0\\.1745, max 0\\.1745 units .*\nHips\\.Xrotation        0\\.0000    0\\.0000  deg\nHips\\.Yrotation        1\\.0000    1\\.0000  deg\nLeftKnee\\.Zrotation    0\\.0000    0\\.0000  deg\n")
+hal_cli_test(diff_rates ARGS diff ${swing_bvh} ${diff}/60fps.bvh STATUS 0
+  STDOUT "\nb +[^\n]*60fps\\.bvh \\(60 frames at 60 fps\\)\ncompared   60 frames at 60 fps, 9 DOFs; a resampled: linear between its frames\nangles     mean 0\\.000 deg, max 0\\.000 deg\npositions  mean 0, p99 0, max 0 units")
+hal_cli_test(diff_script_skeleton_differs ARGS diff ${swing_bvh} ${src}/examples/wave.hal STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: the skeletons differ: joint 'LeftKnee' is a child of 'Hips' in '[^']*swing\\.bvh', of 'LeftHip' in '[^']*wave\\.hal'\n$")
+hal_cli_test(diff_scripts ARGS diff ${src}/examples/walk.hal ${src}/examples/walk.hal --method paper STATUS 0
+  STDOUT "^a +[^\n]*walk\\.hal \\(script, 529 frames at 120 fps\\)\nb +[^\n]*walk\\.hal \\(script, 529 frames at 120 fps\\)\ncompared   529 frames at 120 fps, 66 DOFs\nangles     mean 0\\.000 deg, max 0\\.000 deg\n")
+hal_cli_test(diff_common_span ARGS diff ${swing_bvh} ${diff_captures}/rest.bvh STATUS 0
+  STDOUT "\ncompared   120 frames at 120 fps, 9 DOFs; the common span \\(at this rate a has 120 frames, b 481\\)\nangles ")
+hal_cli_test(diff_offsets ARGS diff ${swing_bvh} ${diff}/offset.bvh STATUS 0 STDERR "^$"
+  STDOUT "\ncompared   120 frames at 120 fps, 9 DOFs\noffsets    differ at 1 joint \\(first 'LeftKnee', by up to 2 units\\): both motions are posed on a's bones\nangles     mean 0\\.000 deg, max 0\\.000 deg\npositions  mean 0, p99 0, max 0 units")
+hal_cli_test(diff_offsets_json ARGS diff ${swing_bvh} ${diff}/offset.bvh --format json STATUS 0
+  STDOUT "^\\{\"a\":\\{\"file\":\"[^\"]*swing\\.bvh\",\"script\":false,\"frames\":120,\"rate\":[0-9.]+\\},\"b\":\\{[^}]*\\},\"frames\":120,\"rate\":[0-9.]+,\"resampled\":null,\"resampling\":null,\"frames_a\":120,\"frames_b\":120,\"common_span\":false,\"offsets_differ\":1,\"first_offset\":\"LeftKnee\",\"max_offset\":2,\"mean_angle\":0,\"max_angle\":0,\"mean_position\":0,\"p99_position\":0,\"max_position\":0,\"height\":40,\"dofs\":\\[\\{\"track\":\"Hips\\.Xposition\",\"kind\":\"translation\",\"mean\":0,\"max\":0\\},[^\n]*\\]\\}\n$")
+hal_cli_test(diff_amc ARGS diff ${diff_captures}/amc/step.amc ${diff_captures}/amc/step.amc --asf ${diff_captures}/amc/step.asf STATUS 0
+  STDOUT "\ncompared   100 frames at 120 fps, 10 DOFs\nangles     mean 0\\.000 deg, max 0\\.000 deg\n.*\nltibia\\.rx +0\\.0000    0\\.0000  deg\n$")
+hal_cli_test(diff_dof ARGS diff ${swing_bvh} ${diff}/shifted.bvh --dof LeftKnee STATUS 0
+  STDOUT "\ncompared   120 frames at 120 fps, 3 DOFs\nangles     mean 0\\.000 deg, max 0\\.000 deg\npositions  mean 0, p99 0, max 0 units .*\ntrack +mean +max +unit\nLeftKnee\\.Zrotation")
+hal_cli_test(diff_skeletons_differ ARGS diff ${swing_bvh} ${diff_captures}/sway.bvh STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: the skeletons differ: joint 'LeftKnee' of '[^']*swing\\.bvh' is not in '[^']*sway\\.bvh'\n$")
+hal_cli_test(diff_skeletons_differ_other_way ARGS diff ${diff_captures}/sway.bvh ${swing_bvh} --format json STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: the skeletons differ: joint 'Spine' of '[^']*sway\\.bvh' is not in '[^']*swing\\.bvh'\n$")
+hal_cli_test(diff_fail_above ARGS diff ${swing_bvh} ${diff}/shifted.bvh --fail-above 0.5 STATUS 1
+  STDOUT "\nHips\\.Yrotation        1\\.0000    1\\.0000  deg\n"
+  STDERR "^hal: error: the motions differ by up to 1\\.000 deg \\(Hips\\.Yrotation\\), more than --fail-above 0\\.5\n$")
+hal_cli_test(diff_within_fail_above ARGS diff ${swing_bvh} ${diff}/shifted.bvh --fail-above 1 STATUS 0 STDERR "^$")
+hal_cli_test(diff_bad_fail_above ARGS diff ${swing_bvh} ${swing_bvh} --fail-above -1 STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --fail-above must be 0 or more\n$")
+hal_cli_test(diff_script_option_without_script ARGS diff ${swing_bvh} ${swing_bvh} --method paper STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --method is for \\.hal scripts: neither input is one\n$")
+hal_cli_test(diff_asf_without_amc ARGS diff ${swing_bvh} ${swing_bvh} --asf x.asf STATUS 2
+  STDERR "^hal: error: --asf is for \\.amc captures: neither input is one\n$")
+hal_cli_test(diff_bad_dof ARGS diff ${swing_bvh} ${swing_bvh} --dof Knee STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --dof: unknown joint 'Knee'")
+hal_cli_test(diff_bad_format ARGS diff ${swing_bvh} ${swing_bvh} --format xml STATUS 2 STDERR "--format: xml not in")
+hal_cli_test(diff_needs_two ARGS diff ${swing_bvh} STATUS 2 STDERR "b is required")
+hal_cli_test(diff_missing ARGS diff ${swing_bvh} missing.bvh STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+hal_cli_test(diff_skeleton_only ARGS diff ${src}/tests/lang/skeletons/mini.asf ${swing_bvh} STATUS 2
+  STDERR "^hal: error: '[^']*mini\\.asf': a motion is a \\.hal script, a \\.bvh or an \\.amc file\n$")
+hal_cli_test(diff_malformed ARGS diff ${swing_bvh} ${src}/tests/formats/bvh_nan.bvh STATUS 1 STDOUT "^$"
+  STDERR "bvh_nan\\.bvh:20:10: error\\[E113\\]")
+hal_cli_test(diff_bad_script ARGS diff ${src}/tests/lang/e041_b_to_y.hal ${swing_bvh} STATUS 1 STDOUT "^$"
+  STDERR "e041_b_to_y\\.hal:[0-9]+:[0-9]+: error\\[E041\\].*hal: 1 error\n$")
+hal_cli_test(diff_no_frames ARGS diff ${swing_bvh} ${diff}/no_frames.bvh STATUS 1 STDOUT "^$"
+  STDERR "^hal: error: '[^']*no_frames\\.bvh' has no frames: nothing to compare\n$")
+
 # hal compress-bench: every method over its sweep (docs/compression.md)
 hal_cli_test(compress_bench_help ARGS compress-bench --help STATUS 0 STDOUT "--list.*--format.*--jobs.*Exit status")
 hal_cli_test(compress_bench_run ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q STATUS 0
@@ -174,6 +344,19 @@ hal_cli_test(convert_skeleton_only ARGS convert ${src}/tests/lang/skeletons/mini
   STDERR "is a skeleton without motion" ABSENT out.bvh)
 hal_cli_test(convert_bvh_to_amc ARGS convert ${humanoid} -o out.amc STATUS 2
   STDERR "AMC output needs an ASF skeleton" ABSENT out.amc)
+
+# an AMC written by hal names its skeleton in its header (amc_header.cmake; issue 16, 10)
+foreach(case convert compile)
+  if(case STREQUAL convert)
+    set(in ${src}/tests/cli/captures/amc/step.amc)
+    set(asf ${src}/tests/cli/captures/amc/step.asf)
+  else()
+    set(in ${CMAKE_CURRENT_SOURCE_DIR}/amc_header/bend.hal)
+    set(asf ${src}/tests/lang/skeletons/mini.asf)
+  endif()
+  add_test(NAME cli.amc_header_${case} COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal>
+    -DWORKDIR=${work}/amc_header_${case} -DINPUT=${in} -DASF=${asf} -P ${CMAKE_CURRENT_SOURCE_DIR}/amc_header.cmake)
+endforeach()
 
 # hal analyze: capture -> script; several inputs make a batch (tests/cli/captures
 # are small captures written by make_captures.py)
@@ -331,6 +514,9 @@ endif()
 set(codec ${CMAKE_CURRENT_SOURCE_DIR}/codec)
 hal_cli_test(encode_help ARGS encode --help STATUS 0
   STDOUT "-o,--output.*--value-step DEG.*--translation-step UNITS.*--time-step FRAMES.*--no-skeleton.*Exit status: 0 success, 1 the script has problems \\(reported file:line:col\\) or cannot be\nencoded with these steps, 2 usage or I/O error\\.")
+# what a lossless round trip keeps, and what not (issue 16, 8)
+hal_cli_test(encode_help_what_is_kept ARGS encode --help STATUS 0
+  STDOUT "'hal decode'\ngives back the same values, not the same text: comments, blank lines and layout are not kept\\.\n")
 hal_cli_test(decode_help ARGS decode --help STATUS 0
   STDOUT "-o,--output.*FILE: byte N: error: MESSAGE.*Exit status: 0 success, 1 the file is corrupt, 2 usage or I/O error\\.")
 hal_cli_test(codec_listed_in_help ARGS --help STATUS 0 STDOUT "encode.*decode")
@@ -424,6 +610,11 @@ hal_cli_test(measure_views_unknown_joint ARGS measure views ${captures}/sway.bvh
 hal_cli_test(measure_views_bad_extension ARGS measure views ${captures}/sway.bvh -o views.jpg STATUS 2
   STDERR "'views\\.jpg': a figure is written as \\.svg or \\.png" ABSENT views.jpg)
 
+# a joint name gets a guess; views' default joints are the legs', found from the skeleton's shape (issue 16, 11)
+hal_cli_test(measure_cvi_joint_guess ARGS measure cvi ${swing} --joint leftknee -o knee.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: unknown joint 'leftknee' \\(did you mean 'LeftKnee'\\?\\)\n$" ABSENT knee.svg)
+hal_cli_test(measure_views_no_legs ARGS measure views ${swing} STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*swing\\.bvh' has no legs to measure: name joints with --joints\n$")
 # hal measure reproducibility / selectivity: one performance twice shares every word
 # (reproducibility exactly 1) and differs by nothing (0%)
 hal_cli_test(measure_reproducibility_help ARGS measure reproducibility --help STATUS 0
@@ -472,3 +663,132 @@ hal_cli_test(encode_composed ARGS encode ${src}/examples/walk.hal -o walk.halb S
   ABSENT walk.halb)
 hal_cli_test(compile_composed ARGS compile ${src}/examples/sequence.hal -o sequence.bvh STATUS 0 STDOUT "^$" STDERR "^$"
   EXISTS sequence.bvh)
+
+# hal plot: tracks over time, atoms coloured by kineteme (docs/plot.md); what it drew is printed
+set(plot_hold ${scripts}/plot_hold.hal)
+hal_cli_test(plot_help ARGS plot --help STATUS 0
+  STDOUT "input FILE REQUIRED.*--track NAME .*REQUIRED.*-o,--output FIG REQUIRED.*--action NAME.*--method.*--ends.*--asf FILE.*--rate FPS.*--width PT.*--height PT.*Exit status: 0 success, 1 the input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
+hal_cli_test(plot_script ARGS plot ${scripts}/two_actions.hal --track LeftHip.Xrotation -o up.svg STATUS 0 STDERR "^$"
+  STDOUT "^input    [^\n]*two_actions\\.hal: action up, smooth synthesis \\(free-translations ends\\), 31 frames at 60 fps \\(0\\.5 s\\)\ntrack    LeftHip\\.Xrotation: 2 atoms, B G; borders 0 0\\.25 0\\.5 s; values 0 10 20\nfigure   up\\.svg\n$"
+  EXISTS up.svg ABSENT up.svg.hal-tmp)
+hal_cli_test(plot_script_action_png ARGS plot ${scripts}/two_actions.hal --action down --track LeftHip.Xrotation
+  --method paper --rate 30 -o down.png STATUS 0 STDERR "^$"
+  STDOUT "^input    [^\n]*: action down, paper synthesis, 16 frames at 30 fps \\(0\\.5 s\\)\ntrack    LeftHip\\.Xrotation: 2 atoms, R Y; borders 0 0\\.25 0\\.5 s; values 20 10 0\nfigure   down\\.png\n$"
+  EXISTS down.png)
+# the order written; a joint is its channels in the skeleton's order; a DOF named twice is plotted once
+hal_cli_test(plot_script_hold_constant_rest ARGS plot ${plot_hold} --track LeftKnee.Xrotation,LeftHip.Xrotation
+  --track LeftAnkle.Xrotation LeftKnee --ends rest -o bend.svg STATUS 0 STDERR "^$"
+  STDOUT "^input    [^\n]*plot_hold\\.hal: action bend, smooth synthesis \\(rest ends\\), 91 frames at 60 fps \\(1\\.5 s\\)\ntrack    LeftKnee\\.Xrotation: 5 atoms, B G H R Y; borders 0 0\\.25 0\\.5 1 1\\.25 1\\.5 s; values 0 10 20 20 10 0\ntrack    LeftHip\\.Xrotation: constant 5\ntrack    LeftAnkle\\.Xrotation: not in the action \\(its rest value 0\\)\ntrack    LeftKnee\\.Zrotation: not in the action \\(its rest value 0\\)\ntrack    LeftKnee\\.Yrotation: not in the action \\(its rest value 0\\)\nfigure   bend\\.svg\n$"
+  EXISTS bend.svg)
+# swing.bvh's knee is 40 sin(4πt) + 20 over 120 frames: G R Y B twice, an eighth of a second each (15 frames),
+# between 60 and -20; the last atom ends at the last frame (119/120 s)
+hal_cli_test(plot_capture ARGS plot ${swing} --track LeftKnee.Xrotation -o knee.png STATUS 0 STDERR "^$"
+  STDOUT "^input    [^\n]*swing\\.bvh: 120 frames at 120 fps \\(0\\.991667 s\\), analysed as hal analyze does \\(low-pass 4 Hz\\)\ntrack    LeftKnee\\.Xrotation: 8 atoms, G R Y B G R Y B; borders 0 0\\.125 0\\.25 0\\.375 0\\.5 0\\.625 0\\.75 0\\.875 0\\.991667 s; values 20 60 20 -20 20 60(\\.00[0-9])? (19\\.99[0-9]|20) -(19\\.99[0-9]|20) 15\\.[0-9]+\nfigure   knee\\.png\n$"
+  EXISTS knee.png ABSENT knee.png.hal-tmp)
+# rest.bvh's knee rests, bends to 40, rests, straightens and rests: holds
+hal_cli_test(plot_capture_holds ARGS plot ${rest} --track LeftKnee.Xrotation -o rest.svg STATUS 0
+  STDOUT "\ntrack    LeftKnee\\.Xrotation: 7 atoms, H B G H R Y H; borders 0 0\\.525 1 1\\.475 2\\.525 3 3\\.475 4 s; values "
+  EXISTS rest.svg)
+hal_cli_test(plot_capture_amc ARGS plot ${captures}/amc/step.amc --track ltibia.rx --track root.tx -o step.svg STATUS 0
+  STDOUT "^input    [^\n]*step\\.amc: 100 frames at 120 fps \\(0\\.825 s\\)[^\n]*\ntrack    ltibia\\.rx: 4 atoms, B G R Y; borders [^\n]*\ntrack    root\\.tx: constant 0\nfigure   step\\.svg\n$"
+  EXISTS step.svg)
+hal_cli_test(plot_bad_track ARGS plot ${swing} --track LeftKnee.Xrotation --track Hipz -o knee.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --track: unknown joint 'Hipz' \\(did you mean 'Hips'\\?\\)\n$" ABSENT knee.svg)
+hal_cli_test(plot_bad_track_script ARGS plot ${scripts}/two_actions.hal --track LeftHp.Xrotation -o up.svg STATUS 2
+  STDOUT "^$" STDERR "^hal: error: --track: unknown joint 'LeftHp' \\(did you mean 'LeftHip'\\?\\)\n$" ABSENT up.svg)
+hal_cli_test(plot_bad_channel ARGS plot ${swing} --track Hips.Qrotation -o hips.svg STATUS 2
+  STDERR "^hal: error: --track: joint 'Hips' has no channel 'Qrotation' \\(it has Xposition, Yposition, Zposition, Zrotation, Xrotation, Yrotation\\)\n$"
+  ABSENT hips.svg)
+hal_cli_test(plot_empty_track_item ARGS plot ${swing} --track LeftKnee,,Hips -o knee.svg STATUS 2
+  STDERR "^hal: error: --track: empty item in dof selection 'LeftKnee,,Hips'\n$" ABSENT knee.svg)
+hal_cli_test(plot_track_selects_nothing ARGS plot ${swing} --track upper-body -o knee.svg STATUS 2
+  STDERR "^hal: error: --track 'upper-body' selects no channel of '[^']*swing\\.bvh'\n$" ABSENT knee.svg)
+hal_cli_test(plot_too_many_tracks ARGS plot ${scripts}/two_actions.hal --track all -o all.svg STATUS 2
+  STDERR "^hal: error: --track selects 66 channels: a plot shows at most 24 \\(name fewer\\)\n$" ABSENT all.svg)
+hal_cli_test(plot_needs_track ARGS plot ${swing} -o knee.svg STATUS 2 STDERR "--track is required" ABSENT knee.svg)
+hal_cli_test(plot_bad_extension ARGS plot ${swing} --track LeftKnee.Xrotation -o knee.pdf STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: 'knee\\.pdf': a figure is written as \\.svg or \\.png\n$" ABSENT knee.pdf)
+hal_cli_test(plot_missing_script ARGS plot missing.hal --track LeftKnee -o knee.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: cannot read 'missing\\.hal': No such file or directory\n$" ABSENT knee.svg)
+hal_cli_test(plot_missing_capture ARGS plot missing.bvh --track LeftKnee -o knee.svg STATUS 2
+  STDERR "^hal: error: cannot read 'missing\\.bvh'" ABSENT knee.svg)
+hal_cli_test(plot_not_a_motion ARGS plot ${src}/README.md --track LeftKnee -o knee.svg STATUS 2
+  STDERR "^hal: error: '[^']*README\\.md': a motion is a \\.hal script, a \\.bvh or an \\.amc file\n$" ABSENT knee.svg)
+hal_cli_test(plot_invalid_script ARGS plot ${src}/tests/lang/five_errors.hal --track J1 -o out.svg STATUS 1 STDOUT "^$"
+  STDERR "five_errors\\.hal:[0-9]+:[0-9]+: error\\[E[0-9]+\\].*hal: 5 errors\n$" ABSENT out.svg)
+hal_cli_test(plot_malformed_capture ARGS plot ${src}/tests/formats/bvh_nan.bvh --track Hips -o out.svg STATUS 1
+  STDERR "^[^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n" ABSENT out.svg)
+hal_cli_test(plot_qualitative ARGS plot ${scripts}/qualitative.hal --track RightHip -o out.svg STATUS 1
+  STDERR "qualitative\\.hal:8:3: error\\[E070\\]" ABSENT out.svg)
+hal_cli_test(plot_no_skeleton ARGS plot ${scripts}/no_skeleton.hal --track Hips -o out.svg STATUS 1
+  STDERR "^hal: error: '[^']*no_skeleton\\.hal' declares no skeleton" ABSENT out.svg)
+hal_cli_test(plot_unknown_action ARGS plot ${scripts}/two_actions.hal --action sideways --track LeftHip -o out.svg STATUS 2
+  STDERR "has no action 'sideways' \\(it has up, down\\)" ABSENT out.svg)
+hal_cli_test(plot_script_option_for_capture ARGS plot ${swing} --method paper --track LeftKnee -o out.svg STATUS 2
+  STDERR "^hal: error: --method is for a \\.hal script: '[^']*swing\\.bvh' is a capture\n$" ABSENT out.svg)
+hal_cli_test(plot_asf_for_script ARGS plot ${scripts}/two_actions.hal --asf x.asf --track LeftHip -o out.svg STATUS 2
+  STDERR "^hal: error: --asf is for an \\.amc capture: '[^']*two_actions\\.hal' is a script\n$" ABSENT out.svg)
+hal_cli_test(plot_bad_method ARGS plot ${scripts}/two_actions.hal --method best --track LeftHip -o out.svg STATUS 2
+  STDERR "--method: best not in" ABSENT out.svg)
+hal_cli_test(plot_bad_rate ARGS plot ${swing} --rate 0 --track LeftKnee -o out.svg STATUS 2
+  STDERR "^hal: error: --rate must be above 0" ABSENT out.svg)
+hal_cli_test(plot_bad_width ARGS plot ${swing} --width 100 --track LeftKnee -o out.svg STATUS 2
+  STDERR "^hal: error: --width must be from 400 to 4000 points\n$" ABSENT out.svg)
+hal_cli_test(plot_height_too_small ARGS plot ${swing} --height 200 --track LeftKnee -o out.svg STATUS 2
+  STDERR "^hal: error: --height 200 is too small for 3 tracks: at least 344 points\n$" ABSENT out.svg)
+hal_cli_test(plot_size ARGS plot ${swing} --width 400 --height 344 --track LeftKnee -o knee.svg STATUS 0
+  EXISTS knee.svg)
+hal_cli_test(plot_cannot_write ARGS plot ${swing} --track LeftKnee.Xrotation -o nowhere/knee.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: cannot write 'nowhere/knee\\.svg': No such file or directory\n$" ABSENT nowhere)
+
+# hal view: one self-contained web page (docs/view.md); what the page holds is checked in a browser
+# (tests/browser/, label browser); here: what hal view says, writes and refuses
+hal_cli_test(view_help ARGS view --help STATUS 0
+  STDOUT "inputs [A-Z]+ \\.\\.\\. REQUIRED.*-o,--output [A-Z]+ REQUIRED.*--roundtrip.*--no-analysis.*--layout.*--up.*--method.*--asf.*--rate.*--title.*docs/view\\.md.*Exit status: 0 success, 1 an input has problems, 2 usage or I/O error\\.")
+hal_cli_test(view_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*view")
+if(HAL_VIEW_HAS_THREE)
+  set(page_line "page     [a-z]+\\.html \\([0-9]+\\.[0-9] MB, three\\.js ${HAL_VIEW_HAS_THREE}\\)\n$")
+  hal_cli_test(view_script ARGS view ${src}/examples/walk.hal -o walk.html STATUS 0 STDERR "^$"
+    STDOUT "^motion   [^\n]*walk\\.hal: script \\(smooth\\), 529 frames at 120 fps, 21 joints, 213 atoms\n${page_line}"
+    EXISTS walk.html ABSENT walk.html.hal-tmp)
+  hal_cli_test(view_capture ARGS view ${swing} ${captures}/amc/step.amc -o two.html STATUS 0 STDERR "^$"
+    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints, 17 atoms\nmotion   [^\n]*step\\.amc: capture, 100 frames at 120 fps, 3 joints, 13 atoms\n${page_line}"
+    EXISTS two.html)
+  hal_cli_test(view_no_analysis ARGS view ${swing} --no-analysis -o swing.html STATUS 0
+    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\n${page_line}" EXISTS swing.html)
+  # the round trip's figures are hal roundtrip's (one metrics unit)
+  hal_cli_test(view_roundtrip ARGS view ${swing} --roundtrip -o rt.html STATUS 0
+    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\nmotion   [^\n]*swing\\.bvh \\(round trip\\): reconstruction \\(smooth\\), 120 frames at 120 fps, 2 joints, [0-9]+ atoms; round trip: mean 0\\.005 deg, max 0\\.137 deg, joint positions mean 0\\.0671% of the size\n${page_line}"
+    EXISTS rt.html)
+  hal_cli_test(view_roundtrip_matches_roundtrip ARGS roundtrip ${swing} STATUS 0
+    STDOUT "angles +mean 0\\.005 deg, max 0\\.137 deg")
+  hal_cli_test(view_action ARGS view ${src}/examples/sequence.hal --action wave_standing -o wave.html STATUS 0
+    STDOUT "^motion   [^\n]*sequence\\.hal: script \\(smooth\\), [0-9]+ frames at 120 fps, 21 joints, [0-9]+ atoms\n${page_line}"
+    EXISTS wave.html)
+  hal_cli_test(view_unknown_action ARGS view ${src}/examples/sequence.hal --action wave -o wave.html STATUS 2 STDOUT "^$"
+    STDERR "has no action 'wave' \\(it has sequence, wave_standing, stand\\)" ABSENT wave.html)
+  hal_cli_test(view_roundtrip_of_scripts ARGS view ${src}/examples/walk.hal --roundtrip -o walk.html STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: --roundtrip is for captures \\(\\.bvh, \\.amc\\): every input is a script\n$" ABSENT walk.html)
+  hal_cli_test(view_bad_extension ARGS view ${swing} -o page.pdf STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: 'page\\.pdf': hal view writes a web page, a \\.html file\n$" ABSENT page.pdf)
+  hal_cli_test(view_missing ARGS view ${swing} missing.bvh -o page.html STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$" ABSENT page.html)
+  hal_cli_test(view_not_a_motion ARGS view ${src}/README.md -o page.html STATUS 2
+    STDERR "^hal: error: '[^']*README\\.md': a motion is a \\.hal script, a \\.bvh or an \\.amc file\n$" ABSENT page.html)
+  hal_cli_test(view_invalid_script ARGS view ${src}/tests/lang/e041_b_to_y.hal -o page.html STATUS 1 STDOUT "^$"
+    STDERR "e041_b_to_y\\.hal:5:23: error\\[E041\\].*hal: 1 error\n$" ABSENT page.html)
+  hal_cli_test(view_malformed_capture ARGS view ${src}/tests/formats/bvh_nan.bvh -o page.html STATUS 1 STDOUT "^$"
+    STDERR "^[^\n]*bvh_nan\\.bvh:20:10: error\\[E113\\]: 'NaN' is not a finite number\n" ABSENT page.html)
+  hal_cli_test(view_no_frames ARGS view ${diff}/no_frames.bvh --no-analysis -o page.html STATUS 1 STDOUT "^$"
+    STDERR "^hal: error: '[^']*no_frames\\.bvh' has no frames to show\n$" ABSENT page.html)
+  hal_cli_test(view_bad_rate ARGS view ${swing} --rate 0 -o page.html STATUS 2
+    STDERR "^hal: error: --rate must be above 0" ABSENT page.html)
+  hal_cli_test(view_bad_layout ARGS view ${swing} --layout grid -o page.html STATUS 2
+    STDERR "--layout: grid not in" ABSENT page.html)
+  hal_cli_test(view_cannot_write ARGS view ${swing} -o nowhere/page.html STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: cannot write 'nowhere/page\\.html'" ABSENT nowhere)
+else()
+  hal_cli_test(view_without_three ARGS view ${swing} -o page.html STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: this hal was built without three\\.js, which hal view inlines into its pages: install it with 'bash \\.ci/install-deps' and configure the build again \\(docs/view\\.md\\)\n$"
+    ABSENT page.html)
+endif()

@@ -713,6 +713,20 @@ TEST(AmcDiagnostics, StopsAfterTwentyProblems) {
 
 // ---- AMC writing ------------------------------------------------------------
 
+TEST(AmcWriter, NamesTheSkeletonInTheHeaderAsCmuDoes) {
+    Clip clip;
+    clip.frames = 0;
+    clip.channels = 13;
+    EXPECT_EQ(write_amc(test_skeleton(), clip, "../skeletons/16.asf"),
+              "#!OML:ASF ../skeletons/16.asf\n:FULLY-SPECIFIED\n:DEGREES\n");
+    EXPECT_EQ(amc_header_asf(write_amc(test_skeleton(), clip, "../skeletons/16.asf")), "../skeletons/16.asf");
+    EXPECT_EQ(amc_header_asf("#!OML:ASF F:\\VICON\\USERDATA\\Justin.ASF \r\n:FULLY-SPECIFIED\n"),
+              "F:\\VICON\\USERDATA\\Justin.ASF");
+    EXPECT_EQ(amc_header_asf(write_amc(test_skeleton(), clip)), "");
+    EXPECT_EQ(amc_header_asf(":FULLY-SPECIFIED\n"), "");
+    EXPECT_EQ(amc_header_asf(""), "");
+}
+
 TEST(AmcWriter, WritesTheDocumentedText) {
     Clip clip;
     clip.frames = 2;

@@ -422,6 +422,58 @@ TEST(DofCorpus, LowerBodyOfBandaiBvh) {
                                         "UpperLeg_R", "LowerLeg_R", "Foot_R", "Toes_R"}));
 }
 
+// ---- leg_joints: hip, knee and ankle of each leg (hal measure views' default joints)
+
+std::vector<std::string> leg_names(const Skeleton& s) {
+    std::vector<std::string> names;
+    for (const LegJoints& leg : leg_joints(s))
+        for (int j : {leg.hip, leg.knee, leg.ankle}) names.push_back(s.joints[j].name);
+    return names;
+}
+
+TEST(LegJoints, HipKneeAnkleOfEachLeg) {
+    EXPECT_EQ(leg_names(biped()), (std::vector<std::string>{"LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg",
+                                                             "RightLeg", "RightFoot"}));
+    EXPECT_EQ(leg_names(biped(true)), leg_names(biped()));  // whatever the rest orientation
+}
+
+TEST(LegJoints, AShortBoneAboveTheThighIsWalkedPast) {
+    // a CMU-like leg: a short pelvis bone, then a shin longer than the thigh
+    Skeleton s;
+    s.joints = {joint("root", -1, {0, 0, 0}, root6),
+                joint("lhip", 0, {0, 0, 0}, {}),
+                joint("lfemur", 1, {2, -2, 0}, rotations3),
+                joint("ltibia", 2, {0, -7.2, 0}, rotations3),
+                joint("lfoot", 3, {0, -7.4, 0}, rotations3),
+                joint("ltoes", 4, {0, -1, 2}, rotations3),
+                joint("chest", 0, {0, 5, 0}, rotations3),
+                joint("neck", 6, {0, 5, 0}, rotations3),
+                joint("head", 7, {0, 5, 0}, rotations3),
+                joint("larm", 6, {5, 4, 0}, rotations3),
+                joint("rarm", 6, {-5, 4, 0}, rotations3),
+                joint("spine2", 6, {0, 1, 0}, rotations3)};
+    s.joints[5].end_site = Eigen::Vector3d(0, 0, 1);
+    s.joints[8].end_site = Eigen::Vector3d(0, 3, 0);
+    s.joints[9].end_site = Eigen::Vector3d(8, 0, 0);
+    s.joints[10].end_site = Eigen::Vector3d(-8, 0, 0);
+    EXPECT_EQ(leg_names(s), (std::vector<std::string>{"lfemur", "ltibia", "lfoot"}));
+}
+
+TEST(LegJoints, NoneWithoutLegs) {
+    Skeleton s;
+    EXPECT_TRUE(leg_joints(s).empty());
+    s.joints = {joint("a", -1, {0, 0, 0}, root6), joint("b", 0, {0, 10, 0}, rotations3)};
+    EXPECT_TRUE(leg_joints(s).empty());
+}
+
+TEST(DofCorpus, LegJointsOfCmuAsfAndBvh) {
+    HAL_REQUIRE_CORPUS();
+    EXPECT_EQ(leg_names(corpus_skeleton("cmu-amc/16/16.asf")),
+              (std::vector<std::string>{"lfemur", "ltibia", "lfoot", "rfemur", "rtibia", "rfoot"}));
+    EXPECT_EQ(leg_names(corpus_skeleton("cmu-bvh/daz-friendly/02/02_03.bvh")),
+              (std::vector<std::string>{"rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot"}));
+}
+
 // Unwrapped rotation curves of a real capture step by at most half a turn;
 // translations are the clip's values.
 TEST(DofCorpus, CurvesOfACmuCaptureAreContinuous) {

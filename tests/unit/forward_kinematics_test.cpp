@@ -75,6 +75,18 @@ TEST(ForwardKinematics, HeightIsTheLargestExtentOfTheRestPose) {
     EXPECT_DOUBLE_EQ(skeleton_height(s), 10 + 200);  // along X
 }
 
+TEST(ForwardKinematics, RestExtentIsTheBoxOfTheRestPose) {
+    Skeleton s;
+    EXPECT_EQ(rest_extent(s), Eigen::Vector3d::Zero());
+    s.joints.push_back(joint("root", -1, {0, 90, 0}, {}));
+    s.joints.push_back(joint("head", 0, {0, 80, 5}, {}));
+    s.joints.push_back(joint("foot", 0, {10, -88, 0}, {}));
+    s.joints.push_back(joint("hand", 0, {-200, 0, 0}, {}));
+    s.joints[1].end_site = Eigen::Vector3d(0, 5, 0);
+    EXPECT_EQ(rest_extent(s), Eigen::Vector3d(10 + 200, (90 + 80 + 5) - 2, 5));  // a T-pose: span 210, height 173
+    EXPECT_DOUBLE_EQ(skeleton_height(s), 210);
+}
+
 // to_bvh_profile keeps every joint and end site where it was, whatever the
 // input: pre-rotations, one or two rotation channels, any order, constant
 // position channels on a non-root joint.

@@ -80,7 +80,7 @@ TEST(PlotCanvas, WritesWholeFilesOrNone) {
     EXPECT_EQ(error, "'" + (dir / "figure.pdf").string() + "': a figure is written as .svg or .png");
     EXPECT_FALSE(fs::exists(dir / "figure.pdf"));
     EXPECT_FALSE(canvas.write((dir / "missing" / "f.svg").string(), error));
-    EXPECT_NE(error.find("cannot write"), std::string::npos) << error;
+    EXPECT_EQ(error, "cannot write '" + (dir / "missing" / "f.svg").string() + "': No such file or directory");
     ASSERT_TRUE(canvas.write((dir / "f.svg").string(), error)) << error;
     ASSERT_TRUE(canvas.write((dir / "f.png").string(), error)) << error;
     EXPECT_FALSE(fs::exists(dir / "f.svg.hal-tmp"));
