@@ -23,6 +23,7 @@ find_package(Boost 1.74 REQUIRED)          # Spirit X3, Fusion (header-only)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)    # hal lsp: JSON-RPC (header-only)
 
 set(HAL_MOCAP_DIR "${CMAKE_SOURCE_DIR}/../shared/mocap" CACHE PATH
     "motion-capture corpus read by the corpus tests (never copied into the repository)")
@@ -44,6 +45,7 @@ add_subdirectory(measures)
 add_subdirectory(plot)
 add_subdirectory(figures)
 add_subdirectory(cli)
+add_subdirectory(lsp)
 add_subdirectory(tools)
 
 if(HAL_BUILD_TESTS)

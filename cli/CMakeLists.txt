@@ -1,11 +1,18 @@
-# The `hal` executable: one subcommand per file.
-add_executable(hal
-  main.cpp
+# hal_front_end: a script through the whole front end (script_front_end.hpp)
+# and what it needs (file I/O, skeletons): for the commands and for hal lsp.
+add_library(hal_front_end STATIC
   io.cpp
-  figure_output.cpp
   load_motion.cpp
   skeleton_channels.cpp
   mirror_rules.cpp
+  script_front_end.cpp)
+target_link_libraries(hal_front_end PUBLIC hal_compose hal_grammar hal_runtime CLI11::CLI11)
+
+# The `hal` executable: one subcommand per file.
+add_executable(hal
+  main.cpp
+  figure_output.cpp
+  lsp_command.cpp
   expand_command.cpp
   check_command.cpp
   convert_command.cpp
@@ -19,12 +26,11 @@ add_executable(hal
   compress_bench_command.cpp
   encode_command.cpp
   decode_command.cpp
-  script_front_end.cpp
   write_motion.cpp
   batch.cpp
   progress.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(hal PRIVATE hal_compose hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
+target_link_libraries(hal PRIVATE hal_front_end hal_lsp hal_compose hal_analyzer hal_codec hal_compiler hal_compression hal_figures hal_grammar hal_runtime
   CLI11::CLI11 Threads::Threads)
 # build/hal, where README's commands call it
 set_target_properties(hal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -28,5 +28,6 @@ void add_analyze_command(CLI::App& app, int& status);
 void add_compress_bench_command(CLI::App& app, int& status);
 void add_encode_command(CLI::App& app, int& status);
 void add_decode_command(CLI::App& app, int& status);
+void add_lsp_command(CLI::App& app, int& status);
 
 }  // namespace hal::cli

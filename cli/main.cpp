@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     hal::cli::add_compress_bench_command(app, status);
     hal::cli::add_encode_command(app, status);
     hal::cli::add_decode_command(app, status);
+    hal::cli::add_lsp_command(app, status);
 
     auto is_subcommand = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({}))

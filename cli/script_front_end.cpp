@@ -52,8 +52,12 @@ std::optional<runtime::Skeleton> check_skeleton(const compose::Program& program,
 }  // namespace
 
 FrontEnd run_front_end(SourceFile source, bool with_skeleton, bool check_all) {
-    FrontEnd f;
     compose::ReadText read = [](const std::string& path, std::string& error) { return read_file(path, error); };
+    return run_front_end(std::move(source), with_skeleton, check_all, read);
+}
+
+FrontEnd run_front_end(SourceFile source, bool with_skeleton, bool check_all, const compose::ReadText& read) {
+    FrontEnd f;
     f.program = compose::load_program(std::move(source), read, f.diagnostics);
     if (with_skeleton)
         for (std::size_t m = 0; m < f.program.modules.size(); ++m) {

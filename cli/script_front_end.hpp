@@ -38,6 +38,9 @@ struct FrontEnd {
 // it; the script's own also gives composition its rest values and mirror
 // images. With `check_all`, expands every action of the script (hal check).
 FrontEnd run_front_end(SourceFile file, bool with_skeleton, bool check_all);
+// The same, reading imported scripts through `read` (hal lsp: the editor's
+// open documents before the disk).
+FrontEnd run_front_end(SourceFile file, bool with_skeleton, bool check_all, const compose::ReadText& read);
 
 // The flat script the compiler takes for `action` (empty: the first), or
 // nullopt when something has an error (in front.diagnostics).

@@ -36,6 +36,7 @@ add_executable(hal_unit_tests
   unit/gait_words_test.cpp
   unit/holds_test.cpp
   unit/kineteme_test.cpp
+  unit/lsp_server_test.cpp
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
   unit/mirror_test.cpp
@@ -61,7 +62,7 @@ add_executable(hal_unit_tests
   unit/track_builder_test.cpp
   unit/unwrap_test.cpp
   unit/view_invariance_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
+target_link_libraries(hal_unit_tests PRIVATE hal_lsp hal_front_end hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
   hal_figures hal_metrics hal_measures GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
@@ -100,6 +101,22 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.diagnostics_examples
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_diagnostics_examples.py
           $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR}/docs/diagnostics.md ${CMAKE_CURRENT_BINARY_DIR}/diagnostics_examples)
+
+# ---- hal lsp: the real process over pipes, against hal check and hal fmt ----
+add_test(NAME lsp.protocol
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lsp/lsp_client.py $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR})
+set_tests_properties(lsp.protocol PROPERTIES TIMEOUT 600)
+# a real client: headless Neovim (Debian's neovim, .ci/install-deps) reads the diagnostics
+find_program(HAL_NVIM nvim DOC "Neovim, the real client of the hal lsp test")
+if(HAL_NVIM)
+  foreach(case skeleton_unknown_joint_and_channel skeleton_e098_pairs)
+    add_test(NAME lsp.neovim.${case}
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lsp/nvim_test.py ${HAL_NVIM} $<TARGET_FILE:hal>
+              ${CMAKE_CURRENT_SOURCE_DIR}/lang/${case}.hal ${CMAKE_CURRENT_BINARY_DIR}/lsp_neovim)
+  endforeach()
+else()
+  message(STATUS "The Neovim test of hal lsp is off: install neovim (.ci/install-deps)")
+endif()
 
 # ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
 # agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by

@@ -472,3 +472,10 @@ hal_cli_test(encode_composed ARGS encode ${src}/examples/walk.hal -o walk.halb S
   ABSENT walk.halb)
 hal_cli_test(compile_composed ARGS compile ${src}/examples/sequence.hal -o sequence.bvh STATUS 0 STDOUT "^$" STDERR "^$"
   EXISTS sequence.bvh)
+
+# hal lsp (docs/editors.md; the protocol itself: tests/lsp/, LspServer.*)
+hal_cli_test(lsp_help ARGS lsp --help STATUS 0 STDOUT "--no-skeleton.*--stdio.*docs/editors\\.md.*Exit status: 0")
+hal_cli_test(lsp_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*lsp")
+hal_cli_test(lsp_shutdown_exit ARGS lsp STATUS 0 INPUT ${src}/tests/lsp/shutdown_exit.jsonrpc
+  STDOUT "\"capabilities\".*Content-Length: 38.*{\"id\":2,\"jsonrpc\":\"2\\.0\",\"result\":null}$")
+hal_cli_test(lsp_exit_without_shutdown ARGS lsp STATUS 1 INPUT ${src}/tests/lsp/exit_without_shutdown.jsonrpc)

@@ -1,0 +1,107 @@
+#include "lsp/hover.hpp"
+
+#include <fmt/format.h>
+
+#include "grammar/kineteme.hpp"
+#include "grammar/number.hpp"
+
+namespace hal::lsp {
+namespace {
+
+std::string meaning(Kineteme k) {
+    switch (k) {
+        case Kineteme::B: return "velocity +, acceleration +: the angle rises, faster and faster";
+        case Kineteme::G: return "velocity +, acceleration −: the angle rises, slower and slower";
+        case Kineteme::R: return "velocity −, acceleration −: the angle falls, faster and faster";
+        case Kineteme::Y: return "velocity −, acceleration +: the angle falls, slower and slower";
+        case Kineteme::H: return "velocity 0, acceleration 0: a hold";
+    }
+    return "";
+}
+
+std::optional<double> number_of(ast::Text text) {
+    if (text.empty()) return std::nullopt;
+    Number n = read_number(text);
+    if (n.status != NumberStatus::ok) return std::nullopt;
+    return n.value;
+}
+
+// An atom's duration in frames, when it reads.
+std::optional<double> frames_of(const ast::Quantity& q, std::optional<double> rate) {
+    std::optional<double> d = number_of(q.number);
+    if (!d) return std::nullopt;
+    if (q.unit == "f") return d;
+    if (!rate) return std::nullopt;
+    if (q.unit == "s") return *d * *rate;
+    if (q.unit == "ms") return *d * *rate / 1000;
+    return std::nullopt;
+}
+
+bool contains(const SourceFile& file, ast::Text text, std::uint32_t offset) {
+    if (text.empty()) return false;
+    Span s = file.span_of(text);
+    return offset >= s.begin && offset <= s.end;
+}
+
+std::string time_text(double frames, std::optional<double> rate) {
+    if (!rate) return fmt::format("frame {:g}", frames);
+    return fmt::format("frame {:g} ({:g} s)", frames, frames / *rate);
+}
+
+}  // namespace
+
+std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset) {
+    std::optional<double> rate;
+    for (const ast::Item& item : script.items)
+        if (const auto* r = std::get_if<ast::RateLine>(&item)) {
+            rate = number_of(r->rate.number);
+            if (rate && *rate <= 0) rate.reset();
+        }
+    for (const ast::Item& item : script.items) {
+        const auto* action = std::get_if<ast::Action>(&item);
+        if (!action) continue;
+        for (const ast::ActionItem& entry : action->items) {
+            const auto* track = std::get_if<ast::Track>(&entry);
+            if (!track) continue;
+            std::string name = fmt::format("{}.{}", track->head.name.joint, track->head.name.channel);
+            if (const auto* word = boost::get<ast::WordBody>(&track->head.body)) {
+                if (!contains(file, word->word, offset)) continue;
+                Span s = file.span_of(word->word);
+                std::uint32_t at = std::min(offset, s.end - 1) - s.begin;
+                std::optional<Kineteme> k = kineteme_from_char(word->word[at]);
+                if (!k) return std::nullopt;
+                return HoverText{fmt::format("**{}** — {}\n\nletter {} of the word of {}", to_char(*k), meaning(*k),
+                                             at + 1, name),
+                                 {s.begin + at, s.begin + at + 1}};
+            }
+            const auto* atoms = boost::get<ast::AtomsBody>(&track->head.body);
+            if (!atoms) continue;
+            std::optional<double> value = number_of(atoms->initial.number);
+            std::optional<double> time = 0.0;
+            std::vector<const ast::Atom*> list = ast::atoms_of(*track);
+            for (std::size_t n = 0; n < list.size(); ++n) {
+                const ast::Atom& a = *list[n];
+                std::optional<double> frames = frames_of(a.duration, rate);
+                bool hold = a.kineteme == "H";
+                std::optional<double> displacement = hold && a.displacement.number.empty()
+                                                         ? std::optional<double>(0.0)
+                                                         : number_of(a.displacement.number);
+                if (contains(file, a.kineteme, offset)) {
+                    std::optional<Kineteme> k =
+                        a.kineteme.size() == 1 ? kineteme_from_char(a.kineteme[0]) : std::nullopt;
+                    if (!k) return std::nullopt;
+                    std::string text = fmt::format("**{}** — {}\n\natom {} of {}", to_char(*k), meaning(*k), n + 1, name);
+                    if (time && frames)
+                        text += fmt::format(": {} → {}", time_text(*time, rate), time_text(*time + *frames, rate));
+                    if (value && displacement) text += fmt::format("; value {:g} → {:g}", *value, *value + *displacement);
+                    return HoverText{std::move(text), file.span_of(a.kineteme)};
+                }
+                time = time && frames ? std::optional<double>(*time + *frames) : std::nullopt;
+                value = value && displacement ? std::optional<double>(*value + *displacement) : std::nullopt;
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace hal::lsp

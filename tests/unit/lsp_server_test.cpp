@@ -1,0 +1,521 @@
+// hal lsp in process: framing, UTF-16 positions, incremental sync, and the
+// server driven through streams as a client would (tests/lsp/lsp_client.py
+// drives the real process).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/script_front_end.hpp"
+#include "diagnostics/render.hpp"
+#include "grammar/parser.hpp"
+#include "grammar/printer.hpp"
+#include "lsp/completion.hpp"
+#include "lsp/documents.hpp"
+#include "lsp/server.hpp"
+#include "lsp/transport.hpp"
+#include "lsp/uri.hpp"
+
+namespace hal::lsp {
+namespace {
+
+using json = nlohmann::json;
+
+std::string read_example(const std::string& name) {
+    std::ifstream in(std::string(HAL_EXAMPLES_DIR) + "/" + name, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string example_uri(const std::string& name) { return uri_of_path(std::string(HAL_EXAMPLES_DIR) + "/" + name); }
+
+TEST(LspTransport, ReadsWhatItWrites) {
+    std::stringstream s;
+    write_message(s, R"({"a":1})");
+    write_message(s, "{}");
+    EXPECT_EQ(s.str(), "Content-Length: 7\r\n\r\n{\"a\":1}Content-Length: 2\r\n\r\n{}");
+    std::string body;
+    ASSERT_EQ(read_message(s, body), ReadStatus::message);
+    EXPECT_EQ(body, R"({"a":1})");
+    ASSERT_EQ(read_message(s, body), ReadStatus::message);
+    EXPECT_EQ(body, "{}");
+    EXPECT_EQ(read_message(s, body), ReadStatus::end);
+}
+
+TEST(LspTransport, OtherHeadersBareLineFeedsAndBadHeaders) {
+    std::stringstream s("content-length:  3\nContent-Type: application/vscode-jsonrpc; charset=utf-8\n\n[1]"
+                        "Content-Type: x\r\n\r\n"
+                        "Content-Length: 12x\r\n\r\n"
+                        "Content-Length: 2\r\n\r\n{}"
+                        "Content-Length: 10\r\n\r\n{}");
+    std::string body;
+    ASSERT_EQ(read_message(s, body), ReadStatus::message);
+    EXPECT_EQ(body, "[1]");
+    EXPECT_EQ(read_message(s, body), ReadStatus::bad_header);
+    EXPECT_EQ(read_message(s, body), ReadStatus::bad_header);
+    ASSERT_EQ(read_message(s, body), ReadStatus::message);
+    EXPECT_EQ(body, "{}");
+    EXPECT_EQ(read_message(s, body), ReadStatus::end);  // cut short
+}
+
+TEST(LspDocuments, PositionsCountUtf16Units) {
+    // é: 2 bytes, 1 unit; 😀: 4 bytes, 2 units
+    std::string text = "ab\n\xC3\xA9x\xF0\x9F\x98\x80y\r\nlast";
+    EXPECT_EQ(offset_at(text, {0, 0}), 0u);
+    EXPECT_EQ(offset_at(text, {0, 2}), 2u);
+    EXPECT_EQ(offset_at(text, {0, 9}), 2u);  // past the line's end: its end
+    EXPECT_EQ(offset_at(text, {1, 1}), 5u);  // after é
+    EXPECT_EQ(offset_at(text, {1, 2}), 6u);  // after x
+    EXPECT_EQ(offset_at(text, {1, 3}), 6u);  // inside the surrogate pair: before the character
+    EXPECT_EQ(offset_at(text, {1, 4}), 10u);
+    EXPECT_EQ(offset_at(text, {1, 6}), 12u);  // the CR is the line's last character
+    EXPECT_EQ(offset_at(text, {2, 4}), text.size());
+    EXPECT_EQ(offset_at(text, {7, 0}), text.size());
+    EXPECT_EQ(position_at(text, 6), (Position{1, 2}));
+    EXPECT_EQ(position_at(text, 10), (Position{1, 4}));
+    EXPECT_EQ(position_at(text, 11), (Position{1, 5}));
+    EXPECT_EQ(position_at(text, 13), (Position{2, 0}));
+    EXPECT_EQ(position_at(text, 999), (Position{2, 4}));
+}
+
+TEST(LspDocuments, IncrementalEdits) {
+    Documents docs;
+    docs.open("u", 1, "hal 1\nrate 120\n");
+    ASSERT_TRUE(docs.edit("u", {{1, 5}, {1, 8}}, "60"));
+    EXPECT_EQ(docs.find("u")->text, "hal 1\nrate 60\n");
+    ASSERT_TRUE(docs.edit("u", {{0, 4}, {1, 0}}, "2\n# x\n"));
+    EXPECT_EQ(docs.find("u")->text, "hal 2\n# x\nrate 60\n");
+    ASSERT_TRUE(docs.edit("u", {{9, 0}, {9, 0}}, "end"));  // past the end: appended
+    EXPECT_EQ(docs.find("u")->text, "hal 2\n# x\nrate 60\nend");
+    EXPECT_FALSE(docs.edit("v", {{0, 0}, {0, 0}}, "x"));
+    docs.close("u");
+    EXPECT_EQ(docs.find("u"), nullptr);
+}
+
+TEST(LspUri, PathsAndBack) {
+    EXPECT_EQ(path_of_uri("file:///home/a/walk%20slow.hal"), "/home/a/walk slow.hal");
+    EXPECT_EQ(path_of_uri("file://localhost/x.hal"), "/x.hal");
+    EXPECT_EQ(path_of_uri("untitled:Untitled-1"), std::nullopt);
+    EXPECT_EQ(path_of_uri("file://host/x.hal"), std::nullopt);
+    EXPECT_EQ(uri_of_path("/home/a/walk slow.hal"), "file:///home/a/walk%20slow.hal");
+    EXPECT_EQ(uri_of_path("/a/b/../c.hal"), "file:///a/c.hal");
+}
+
+// A client in process: messages in, every message out parsed.
+struct Client {
+    std::ostringstream out;
+    Server server{out};
+    std::size_t read = 0;
+    int next_id = 1;
+
+    std::vector<json> received() {
+        std::istringstream in(out.str().substr(read));
+        std::vector<json> messages;
+        std::string body;
+        while (read_message(in, body) == ReadStatus::message) messages.push_back(json::parse(body));
+        read = out.str().size();
+        return messages;
+    }
+    void send(const json& m) { server.handle(m.dump()); }
+    void notify(const std::string& method, json params) { send({{"jsonrpc", "2.0"}, {"method", method}, {"params", params}}); }
+    // The reply to a request; the notifications before it go to `notes`.
+    json request(const std::string& method, json params, std::vector<json>* notes = nullptr) {
+        int id = next_id++;
+        send({{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}});
+        json reply;
+        for (json& m : received()) {
+            if (m.contains("id") && m["id"] == id && !m.contains("method")) reply = m;
+            else if (notes) notes->push_back(m);
+        }
+        return reply;
+    }
+    void initialize() {
+        json r = request("initialize", {{"capabilities", json::object()}});
+        ASSERT_TRUE(r.contains("result"));
+        notify("initialized", json::object());
+    }
+    void open(const std::string& uri, const std::string& text) {
+        notify("textDocument/didOpen",
+               {{"textDocument", {{"uri", uri}, {"languageId", "hal"}, {"version", 1}, {"text", text}}}});
+    }
+    // The last diagnostics published for `uri` among `messages`.
+    static std::optional<json> diagnostics_for(const std::vector<json>& messages, const std::string& uri) {
+        std::optional<json> found;
+        for (const json& m : messages)
+            if (m.value("method", "") == "textDocument/publishDiagnostics" && m["params"]["uri"] == uri)
+                found = m["params"];
+        return found;
+    }
+};
+
+TEST(LspServer, InitializeAnnouncesWhatItDoes) {
+    Client c;
+    json r = c.request("initialize", {{"capabilities", json::object()}});
+    const json& caps = r.at("result").at("capabilities");
+    EXPECT_EQ(caps["textDocumentSync"]["change"], 2);
+    EXPECT_EQ(caps["documentFormattingProvider"], true);
+    EXPECT_TRUE(caps.contains("completionProvider"));
+    EXPECT_EQ(r["result"]["serverInfo"]["name"], "hal");
+}
+
+TEST(LspServer, ErrorsAreReplies) {
+    Client c;
+    json early = c.request("textDocument/completion", json::object());
+    EXPECT_EQ(early["error"]["code"], -32002);  // not initialized
+    c.initialize();
+    EXPECT_EQ(c.request("textDocument/rename", json::object())["error"]["code"], -32601);
+    EXPECT_EQ(c.request("textDocument/formatting", json::object())["error"]["code"], -32602);  // no textDocument
+    EXPECT_EQ(c.request("textDocument/formatting", {{"textDocument", {{"uri", "file:///nothing.hal"}}}})["error"]["code"],
+              -32602);
+    c.notify("hal/unknown", json::object());
+    c.notify("textDocument/didOpen", {{"textDocument", 3}});  // a bad notification: logged
+    std::vector<json> out = c.received();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0]["method"], "window/logMessage");
+    c.server.handle("{not json");
+    out = c.received();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0]["error"]["code"], -32700);
+    EXPECT_TRUE(out[0]["id"].is_null());
+    c.server.handle("[]");
+    out = c.received();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0]["error"]["code"], -32600);
+}
+
+// hal check --format=json's diagnostics of `text` as `path` (what
+// render_json prints), for comparing with the server's.
+std::vector<json> hal_check_json(const std::string& path, const std::string& text) {
+    cli::FrontEnd front = cli::run_front_end(SourceFile(path, text), true, true);
+    std::vector<json> out;
+    for (const Diagnostic& d : front.diagnostics.sorted()) {
+        std::ostringstream s;
+        render_json(s, front.file(), d);
+        out.push_back(json::parse(s.str()));
+    }
+    return out;
+}
+
+TEST(LspServer, DiagnosticsAreHalChecks) {
+    // walk.hal with errors: a forbidden transition (with notes), a joint the
+    // skeleton does not have (E034), an unknown played action (E085: not
+    // reported while the checker finds errors, as in hal check)
+    std::string text = read_example("walk.hal");
+    auto replace = [&](const std::string& from, const std::string& to) {
+        std::size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    };
+    replace("G 40f +25.0  R 26f -22.0", "G 40f +25.0  Y 26f -22.0");  // G->Y (E042)
+    replace("  LeftHip.Zrotation", "  LeftHop.Zrotation");  // the track, not the comment above
+    replace("play posture", "play postur");
+    std::string path = std::string(HAL_EXAMPLES_DIR) + "/walk.hal";
+    std::string uri = example_uri("walk.hal");
+    std::vector<json> want = hal_check_json(path, text);
+    ASSERT_GE(want.size(), 2u);
+
+    Client c;
+    c.initialize();
+    c.open(uri, text);
+    std::optional<json> got = Client::diagnostics_for(c.received(), uri);
+    ASSERT_TRUE(got);
+    EXPECT_EQ((*got)["version"], 1);
+    const json& list = (*got)["diagnostics"];
+    ASSERT_EQ(list.size(), want.size());
+    std::set<std::string> codes;
+    for (std::size_t k = 0; k < want.size(); ++k) {
+        const json& d = list[k];
+        const json& w = want[k];
+        codes.insert(w["code"].get<std::string>());
+        EXPECT_EQ(d["code"], w["code"]);
+        EXPECT_EQ(d["message"], w["message"]);
+        EXPECT_EQ(d["severity"], 1);
+        // ASCII text: UTF-16 characters are code-point columns - 1
+        EXPECT_EQ(d["range"]["start"]["line"], w["line"].get<int>() - 1);
+        EXPECT_EQ(d["range"]["start"]["character"], w["column"].get<int>() - 1);
+        EXPECT_EQ(d["range"]["end"]["line"], w["end_line"].get<int>() - 1);
+        EXPECT_EQ(d["range"]["end"]["character"], w["end_column"].get<int>() - 1);
+        std::size_t notes = w["notes"].size();
+        ASSERT_EQ(d.value("relatedInformation", json::array()).size(), notes);
+        for (std::size_t n = 0; n < notes; ++n) {
+            const json& r = d["relatedInformation"][n];
+            EXPECT_EQ(r["message"], w["notes"][n]["message"]);
+            EXPECT_EQ(r["location"]["uri"], uri);
+            if (w["notes"][n].contains("line"))
+                EXPECT_EQ(r["location"]["range"]["start"]["line"], w["notes"][n]["line"].get<int>() - 1);
+        }
+    }
+    EXPECT_TRUE(codes.count("E042")) << "forbidden transition";
+    EXPECT_TRUE(codes.count("E034")) << "skeleton check";
+
+    // the joint fixed by an incremental change: E034 gone, the new version
+    std::size_t at = text.find("LeftHop.Zrotation");
+    Position p = position_at(text, at);
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", uri}, {"version", 2}}},
+              {"contentChanges", json::array({{{"range", {{"start", {{"line", p.line}, {"character", p.character + 5}}},
+                                                          {"end", {{"line", p.line}, {"character", p.character + 6}}}}},
+                                               {"text", "i"}}})}});
+    text.replace(at + 5, 1, "i");
+    std::vector<json> fixed = hal_check_json(path, text);
+    got = Client::diagnostics_for(c.received(), uri);
+    ASSERT_TRUE(got);
+    EXPECT_EQ((*got)["version"], 2);
+    ASSERT_EQ((*got)["diagnostics"].size(), fixed.size());
+    EXPECT_EQ(fixed.size(), want.size() - 1);  // E034 gone
+    for (std::size_t k = 0; k < fixed.size(); ++k) EXPECT_EQ((*got)["diagnostics"][k]["code"], fixed[k]["code"]);
+    c.notify("textDocument/didClose", {{"textDocument", {{"uri", uri}}}});
+    got = Client::diagnostics_for(c.received(), uri);
+    ASSERT_TRUE(got);
+    EXPECT_TRUE((*got)["diagnostics"].empty());
+}
+
+TEST(LspServer, RangesInUtf16AfterAstralCharacters) {
+    // the joint name holds 😀 (4 bytes, 1 code point, 2 UTF-16 units)
+    std::string text = "hal 1\nrate 120\naction a\n  \"\xF0\x9F\x98\x80\".rx 0 | B 10f +1  Y 10f -1\nend\n";
+    Client c;
+    c.initialize();
+    c.open("file:///tmp/astral.hal", text);
+    std::optional<json> got = Client::diagnostics_for(c.received(), "file:///tmp/astral.hal");
+    ASSERT_TRUE(got);
+    ASSERT_EQ((*got)["diagnostics"].size(), 1u);
+    const json& d = (*got)["diagnostics"][0];
+    EXPECT_EQ(d["code"], "E041");
+    // "  "😀".rx 0 | B 10f +1  " is 23 code points before Y, 24 units
+    EXPECT_EQ(d["range"]["start"]["line"], 3);
+    EXPECT_EQ(d["range"]["start"]["character"], 24);
+    EXPECT_EQ(d["range"]["end"]["character"], 25);
+}
+
+TEST(LspServer, ImportsAreCheckedFromOpenDocuments) {
+    // sequence.hal imports walk.hal: an error in the open (unsaved) walk.hal
+    // is reported by sequence.hal's check at walk.hal's URI... unless walk.hal
+    // is open, which is checked on its own. Closed: it is read from disk.
+    Client c;
+    c.initialize();
+    std::string sequence = read_example("sequence.hal");
+    c.open(example_uri("sequence.hal"), sequence);
+    std::optional<json> got = Client::diagnostics_for(c.received(), example_uri("sequence.hal"));
+    ASSERT_TRUE(got);
+    EXPECT_TRUE((*got)["diagnostics"].empty()) << (*got).dump();
+
+    std::string walk = read_example("walk.hal");
+    walk.replace(walk.find("play posture"), 12, "play postur");
+    c.open(example_uri("walk.hal"), walk);
+    got = Client::diagnostics_for(c.received(), example_uri("walk.hal"));
+    ASSERT_TRUE(got);
+    ASSERT_EQ((*got)["diagnostics"].size(), 1u);
+    EXPECT_EQ((*got)["diagnostics"][0]["code"], "E085");
+    // sequence.hal re-checked (a change) sees the open walk.hal's text
+    c.notify("textDocument/didChange", {{"textDocument", {{"uri", example_uri("sequence.hal")}, {"version", 2}}},
+                                        {"contentChanges", json::array({{{"text", sequence}}})}});
+    std::vector<json> out = c.received();
+    got = Client::diagnostics_for(out, example_uri("sequence.hal"));
+    ASSERT_TRUE(got);
+    EXPECT_FALSE(Client::diagnostics_for(out, example_uri("walk.hal")));  // the open document's own are kept
+}
+
+std::vector<std::string> labels_at(const std::string& text, const std::string& line_start, const std::string& marker,
+                                   const SkeletonChannels* skeleton = nullptr) {
+    std::size_t line = text.find(line_start);
+    std::size_t at = text.find(marker, line) + marker.size();
+    json items = completion_items(text, position_at(text, at), skeleton, {"walk", "stand"});
+    std::vector<std::string> labels;
+    for (const json& i : items) labels.push_back(i["label"]);
+    std::sort(labels.begin(), labels.end());
+    return labels;
+}
+
+using Labels = std::vector<std::string>;
+
+TEST(LspCompletion, KinetemesFollowTheTransitionRules) {
+    std::string v1 = "hal 1\nrate 120\naction a\n  J.rx 0 | B 10f +1  G 10f +1  \n  | \nend\n";
+    EXPECT_EQ(labels_at(v1, "  J.rx", "+1  G 10f +1  "), (Labels{"B", "R"}));
+    EXPECT_EQ(labels_at(v1, "  J.rx", "| "), (Labels{"B", "G", "R", "Y"}));  // first atom: any
+    EXPECT_EQ(labels_at(v1, "  J.rx", "| B 10f "), Labels{});                // a number goes here
+    EXPECT_EQ(labels_at(v1, "  | ", "| "), (Labels{"B", "R"}));              // continuation: after the track's G
+    std::string v2 = "hal 2\nrate 120\naction a\n  J.rx 0 | B 10f +1  G 10f +1  H 5f  \n  K.rx : RYB\nend\n";
+    EXPECT_EQ(labels_at(v2, "  J.rx", "+1  G 10f +1  "), (Labels{"B", "H", "R"}));
+    EXPECT_EQ(labels_at(v2, "  J.rx", "H 5f  "), (Labels{"B", "R"}));
+    EXPECT_EQ(labels_at(v2, "  K.rx", ": RYB"), (Labels{"RYBG"}));
+    std::string comment = "hal 1\nrate 120\naction a\n  J.rx 0 | B 10f +1  # G 10f +1  \nend\n";
+    EXPECT_EQ(labels_at(comment, "  J.rx", "G 10f +1  "), Labels{});
+}
+
+TEST(LspCompletion, KeywordsJointsAndChannels) {
+    SkeletonChannels skeleton{{"Hips", {"Xposition", "Zrotation"}}, {"LeftHip", {"Zrotation", "Xrotation"}}};
+    std::string text = "hal 2\nrate 120\n\naction a\n  \n  LeftHip.\n  play \nend\n";
+    EXPECT_EQ(labels_at(text, "rate 120\n", "\n"), (Labels{"action", "hal", "import", "meta", "pair", "rate", "skeleton"}));
+    EXPECT_EQ(labels_at(text, "action a\n", "\n  ", &skeleton),
+              (Labels{"Hips", "LeftHip", "duration", "end", "play", "then"}));
+    EXPECT_EQ(labels_at(text, "action a\n", "\n  "), (Labels{"duration", "end", "play", "then"}));  // no skeleton
+    EXPECT_EQ(labels_at(text, "  LeftHip.", "LeftHip.", &skeleton), (Labels{"Xrotation", "Zrotation"}));
+    EXPECT_EQ(labels_at(text, "  play ", "play "), (Labels{"hold", "stand", "transition", "walk"}));
+}
+
+TEST(LspServer, FormattingIsHalFmt) {
+    Client c;
+    c.initialize();
+    std::string messy = "hal 1\nrate   120\n\n\naction a   # x\n J.rx 0 |   B 10f +1   G 10f +1\n   K.rx = 2\nend";
+    c.open("file:///tmp/messy.hal", messy);
+    json r = c.request("textDocument/formatting", {{"textDocument", {{"uri", "file:///tmp/messy.hal"}}},
+                                                   {"options", {{"tabSize", 2}, {"insertSpaces", true}}}});
+    SourceFile file("messy.hal", messy);
+    Diagnostics d;
+    std::string want = format(parse(file, d));
+    ASSERT_EQ(r["result"].size(), 1u);
+    EXPECT_EQ(r["result"][0]["newText"], want);
+    EXPECT_EQ(r["result"][0]["range"]["start"], json({{"line", 0}, {"character", 0}}));
+    EXPECT_EQ(r["result"][0]["range"]["end"], json({{"line", 7}, {"character", 3}}));
+    // canonical already: no edits; not parsing: null
+    c.open("file:///tmp/canonical.hal", want);
+    EXPECT_EQ(c.request("textDocument/formatting", {{"textDocument", {{"uri", "file:///tmp/canonical.hal"}}}})["result"],
+              json::array());
+    c.open("file:///tmp/broken.hal", "hal 1\nrate fast\n");
+    EXPECT_TRUE(
+        c.request("textDocument/formatting", {{"textDocument", {{"uri", "file:///tmp/broken.hal"}}}})["result"].is_null());
+}
+
+TEST(LspServer, RandomEditsNeverStopIt) {
+    // 2,000 random incremental edits of an example, each followed by a
+    // request: every request gets its reply, every change its diagnostics.
+    Client c;
+    c.initialize();
+    std::string uri = example_uri("squat.hal");
+    c.open(uri, read_example("squat.hal"));
+    c.received();
+    std::mt19937 random(17);
+    const std::vector<std::string> alphabet = {"B", "G", "R", "Y", "H", " ", "|", ".", ":", "#", "\"", "=", "+", "-",
+                                               "0", "1", "7", "f", "s", "\n", "a", "\t", "\xC3\xA9", "\xF0\x9F\x98\x80"};
+    int answered = 0, published = 0;
+    const int edits = 2000;
+    for (int k = 0; k < edits; ++k) {
+        std::uint32_t line = random() % 60, end_line = line + random() % 2;
+        std::string insert;
+        for (std::size_t n = random() % 6; n > 0; --n) insert += alphabet[random() % alphabet.size()];
+        json change = {{"range", {{"start", {{"line", line}, {"character", random() % 50}}},
+                                  {"end", {{"line", end_line}, {"character", random() % 50}}}}},
+                       {"text", insert}};
+        c.notify("textDocument/didChange",
+                 {{"textDocument", {{"uri", uri}, {"version", k + 2}}}, {"contentChanges", json::array({change})}});
+        std::vector<json> notes;
+        const char* method = k % 2 ? "textDocument/completion" : "textDocument/formatting";
+        json r = c.request(method, {{"textDocument", {{"uri", uri}}}, {"position", change["range"]["start"]}}, &notes);
+        answered += r.contains("result");
+        std::optional<json> d = Client::diagnostics_for(notes, uri);
+        published += d && (*d)["version"] == k + 2;
+    }
+    EXPECT_EQ(answered, edits);
+    EXPECT_EQ(published, edits);
+}
+
+TEST(LspServer, HoverOnAKineteme) {
+    Client c;
+    c.initialize();
+    std::string text = "hal 2\nrate 120\naction a\n  J.rx -30.0 | B 26f +15.0  G 0.5s +25.0  H 6f  R 6ms -1\n"
+                       "  K.rx : RYB\nend\n";
+    c.open("file:///tmp/hover.hal", text);
+    auto hover = [&](std::uint32_t line, std::uint32_t character) {
+        return c.request("textDocument/hover", {{"textDocument", {{"uri", "file:///tmp/hover.hal"}}},
+                                                {"position", {{"line", line}, {"character", character}}}})["result"];
+    };
+    json g = hover(3, 28);  // on G
+    EXPECT_EQ(g["contents"]["value"],
+              "**G** — velocity +, acceleration −: the angle rises, slower and slower\n\n"
+              "atom 2 of J.rx: frame 26 (0.216667 s) → frame 86 (0.716667 s); value -15 → 10");
+    EXPECT_EQ(g["range"], json({{"start", {{"line", 3}, {"character", 28}}}, {"end", {{"line", 3}, {"character", 29}}}}));
+    EXPECT_EQ(hover(3, 42)["contents"]["value"],
+              "**H** — velocity 0, acceleration 0: a hold\n\natom 3 of J.rx: frame 86 (0.716667 s) → frame 92 (0.766667 s); "
+              "value 10 → 10");
+    EXPECT_EQ(hover(3, 48)["contents"]["value"],
+              "**R** — velocity −, acceleration −: the angle falls, faster and faster\n\natom 4 of J.rx: frame 92 "
+              "(0.766667 s) → frame 92.72 (0.772667 s); value 10 → 9");
+    EXPECT_EQ(hover(4, 10)["contents"]["value"],
+              "**Y** — velocity −, acceleration +: the angle falls, slower and slower\n\nletter 2 of the word of K.rx");
+    EXPECT_TRUE(hover(3, 31).is_null());  // on a duration
+    EXPECT_TRUE(hover(1, 1).is_null());
+}
+
+TEST(LspServer, SymbolsDefinitionsReferences) {
+    Client c;
+    c.initialize();
+    std::string uri = example_uri("sequence.hal");
+    std::string text = read_example("sequence.hal");
+    c.open(uri, text);
+    // the first "play walk" of sequence.hal: walk is defined in walk.hal
+    std::size_t play = text.find("play walk");
+    ASSERT_NE(play, std::string::npos);
+    Position at = position_at(text, play + 6);
+    json where = {{"textDocument", {{"uri", uri}}}, {"position", {{"line", at.line}, {"character", at.character}}}};
+    json def = c.request("textDocument/definition", where)["result"];
+    ASSERT_EQ(def.size(), 1u);
+    EXPECT_EQ(def[0]["uri"], example_uri("walk.hal"));
+    std::string walk = read_example("walk.hal");
+    Position walk_at = position_at(walk, walk.find("action walk") + 7);
+    EXPECT_EQ(def[0]["range"]["start"], json({{"line", walk_at.line}, {"character", walk_at.character}}));
+    EXPECT_EQ(def[0]["range"]["end"], json({{"line", walk_at.line}, {"character", walk_at.character + 4}}));
+    // references: sequence.hal plays walk once, and does not define it
+    where["context"] = {{"includeDeclaration", true}};
+    json refs = c.request("textDocument/references", where)["result"];
+    ASSERT_EQ(refs.size(), 1u);
+    Position name = position_at(text, play + 5);
+    EXPECT_EQ(refs[0]["range"]["start"], json({{"line", name.line}, {"character", name.character}}));
+    // symbols: every action, with its tracks
+    json symbols = c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
+    std::size_t actions = 0;
+    for (std::size_t k = text.find("\naction "); k != std::string::npos; k = text.find("\naction ", k + 1)) ++actions;
+    EXPECT_EQ(symbols.size(), actions);
+    EXPECT_EQ(symbols[0]["name"], "sequence");
+    EXPECT_EQ(symbols[0]["kind"], 12);
+    // a local action: defined and referenced in one file
+    std::string local = "hal 2\nrate 120\naction a\n  play b\n  then b\nend\naction b\n  J.rx 0 | B 10f +1  G 10f +1\nend\n";
+    c.open("file:///tmp/local.hal", local);
+    json on_b = {{"textDocument", {{"uri", "file:///tmp/local.hal"}}}, {"position", {{"line", 4}, {"character", 8}}}};
+    def = c.request("textDocument/definition", on_b)["result"];
+    ASSERT_EQ(def.size(), 1u);
+    EXPECT_EQ(def[0]["range"]["start"], json({{"line", 6}, {"character", 7}}));
+    on_b["context"] = {{"includeDeclaration", true}};
+    refs = c.request("textDocument/references", on_b)["result"];
+    ASSERT_EQ(refs.size(), 3u);
+    EXPECT_EQ(refs[0]["range"]["start"], json({{"line", 3}, {"character", 7}}));
+    EXPECT_EQ(refs[1]["range"]["start"], json({{"line", 4}, {"character", 7}}));
+    EXPECT_EQ(refs[2]["range"]["start"], json({{"line", 6}, {"character", 7}}));
+    symbols = c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", "file:///tmp/local.hal"}}}})["result"];
+    ASSERT_EQ(symbols.size(), 2u);
+    EXPECT_EQ(symbols[1]["name"], "b");
+    EXPECT_EQ(symbols[1]["range"], json({{"start", {{"line", 6}, {"character", 0}}}, {"end", {{"line", 8}, {"character", 3}}}}));
+    ASSERT_EQ(symbols[1]["children"].size(), 1u);
+    EXPECT_EQ(symbols[1]["children"][0]["name"], "J.rx");
+    EXPECT_TRUE(c.request("textDocument/definition", {{"textDocument", {{"uri", "file:///tmp/local.hal"}}},
+                                                      {"position", {{"line", 0}, {"character", 1}}}})["result"]
+                    .is_null());
+}
+
+TEST(LspServer, ShutdownThenExit) {
+    std::stringstream in, out;
+    auto frame = [&](const json& m) { write_message(in, m.dump()); };
+    frame({{"jsonrpc", "2.0"}, {"id", 1}, {"method", "initialize"}, {"params", {{"capabilities", json::object()}}}});
+    frame({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}});
+    frame({{"jsonrpc", "2.0"}, {"id", 3}, {"method", "textDocument/completion"}, {"params", json::object()}});
+    frame({{"jsonrpc", "2.0"}, {"method", "exit"}});
+    frame({{"jsonrpc", "2.0"}, {"id", 4}, {"method", "shutdown"}});  // never read
+    EXPECT_EQ(serve(in, out), 0);
+    std::vector<json> replies;
+    std::string body;
+    while (read_message(out, body) == ReadStatus::message) replies.push_back(json::parse(body));
+    ASSERT_EQ(replies.size(), 3u);
+    EXPECT_TRUE(replies[1]["result"].is_null());
+    EXPECT_EQ(replies[2]["error"]["code"], -32600);  // after shutdown
+
+    std::stringstream in2("Content-Length: 33\r\n\r\n{\"jsonrpc\":\"2.0\",\"method\":\"exit\"}"), out2;
+    EXPECT_EQ(serve(in2, out2), 1);  // exit without shutdown
+    std::stringstream in3, out3;
+    EXPECT_EQ(serve(in3, out3), 1);  // the input ends
+}
+
+}  // namespace
+}  // namespace hal::lsp
