@@ -138,6 +138,7 @@ void Server::notification(const std::string& method, const json& params) {
         std::string uri = doc.at("uri").get<std::string>();
         documents_.open(uri, doc.value("version", std::int64_t{0}), doc.at("text").get<std::string>());
         check(uri);
+        check_importers(uri);
     } else if (method == "textDocument/didChange") {
         const json& doc = params.at("textDocument");
         std::string uri = doc.at("uri").get<std::string>();
@@ -150,10 +151,12 @@ void Server::notification(const std::string& method, const json& params) {
         }
         documents_.set_version(uri, doc.value("version", std::int64_t{0}));
         check(uri);
+        check_importers(uri);
     } else if (method == "textDocument/didClose") {
         std::string uri = params.at("textDocument").at("uri").get<std::string>();
         documents_.close(uri);
         clear(uri);
+        check_importers(uri);  // they read it from disk now
     }
     // initialized, $/cancelRequest, workspace/didChangeConfiguration, ...: nothing to do
 }
@@ -190,6 +193,21 @@ void Server::check(const std::string& uri) {
         if (!analysis.other_uris.count(old) && !documents_.find(old))
             notify("textDocument/publishDiagnostics", {{"uri", old}, {"diagnostics", json::array()}});
     analyses_[uri] = std::move(analysis);
+}
+
+void Server::check_importers(const std::string& uri) {
+    std::string changed = uri_of_path(path_for(uri));
+    std::vector<std::string> importers;
+    for (const auto& [other, analysis] : analyses_) {
+        if (other == uri || !analysis.front || !documents_.find(other)) continue;
+        const compose::Program& program = analysis.front->program;
+        for (std::size_t m = 1; m < program.modules.size(); ++m)
+            if (uri_of_path(program.modules[m]->file->path()) == changed) {
+                importers.push_back(other);
+                break;
+            }
+    }
+    for (const std::string& other : importers) check(other);
 }
 
 void Server::clear(const std::string& uri) {

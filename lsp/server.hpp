@@ -9,7 +9,9 @@
 // every open and change it checks the document exactly as hal check does
 // (cli/script_front_end.hpp: imports — read from the open documents first,
 // then the disk — skeleton checks, composition) and publishes the
-// diagnostics (publish.hpp); on close it clears them.
+// diagnostics (publish.hpp); on close it clears them. The open documents that
+// imported a document (at their last check) are checked again when it is
+// opened, changed or closed.
 //
 // Contract: handle() never throws and the server never stops answering: a
 // message that is not JSON gets a ParseError reply (id null), a request it
@@ -64,6 +66,8 @@ private:
     void notification(const std::string& method, const nlohmann::json& params);
 
     void check(const std::string& uri);
+    // Checks again the open documents whose last check read `uri` as an import.
+    void check_importers(const std::string& uri);
     void clear(const std::string& uri);
     nlohmann::json formatting(const nlohmann::json& params);
     nlohmann::json completion(const nlohmann::json& params);

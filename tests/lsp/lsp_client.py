@@ -8,7 +8,7 @@ usage: lsp_client.py HAL SOURCE_DIR
   2. every examples/*.hal and tests/lang/*.hal opened: the diagnostics
      published (main file and imported files) equal hal check's in code,
      range (UTF-16), message and notes; closing clears them;
-  3. a line typed character by character into examples/walk.hal, and 1,000
+  3. a line typed character by character into examples/walk.hal, and 10,000
      random edits (fixed seed), each followed by a request: every request gets
      its reply and the server stays up;
   4. completion after a G atom: exactly B, R (and H under hal 2), never Y;
@@ -246,7 +246,7 @@ def main():
         fail("typing: %d of %d completion requests answered with a result" % (answered, len(typed)))
     rng = random.Random(17)
     alphabet = "BGRYH |.:#\"=+-0123456789fs\nabcdé😀\t"
-    edits = 1000
+    edits = 10000
     replies = 0
     for k in range(edits):
         n_lines = walk.count("\n") + 1  # about: the server clamps positions past the end

@@ -292,9 +292,9 @@ TEST(LspServer, RangesInUtf16AfterAstralCharacters) {
 }
 
 TEST(LspServer, ImportsAreCheckedFromOpenDocuments) {
-    // sequence.hal imports walk.hal: an error in the open (unsaved) walk.hal
-    // is reported by sequence.hal's check at walk.hal's URI... unless walk.hal
-    // is open, which is checked on its own. Closed: it is read from disk.
+    // sequence.hal imports walk.hal: it reads walk.hal's text from the
+    // editor while walk.hal is open, from disk otherwise, and is checked
+    // again when walk.hal changes.
     Client c;
     c.initialize();
     std::string sequence = read_example("sequence.hal");
@@ -306,17 +306,35 @@ TEST(LspServer, ImportsAreCheckedFromOpenDocuments) {
     std::string walk = read_example("walk.hal");
     walk.replace(walk.find("play posture"), 12, "play postur");
     c.open(example_uri("walk.hal"), walk);
-    got = Client::diagnostics_for(c.received(), example_uri("walk.hal"));
+    std::vector<json> out = c.received();
+    got = Client::diagnostics_for(out, example_uri("walk.hal"));
     ASSERT_TRUE(got);
     ASSERT_EQ((*got)["diagnostics"].size(), 1u);
     EXPECT_EQ((*got)["diagnostics"][0]["code"], "E085");
-    // sequence.hal re-checked (a change) sees the open walk.hal's text
-    c.notify("textDocument/didChange", {{"textDocument", {{"uri", example_uri("sequence.hal")}, {"version", 2}}},
-                                        {"contentChanges", json::array({{{"text", sequence}}})}});
-    std::vector<json> out = c.received();
+    // sequence.hal, checked again, reads the open walk.hal: its E085 is
+    // walk.hal's own (not published twice), sequence.hal has none
     got = Client::diagnostics_for(out, example_uri("sequence.hal"));
     ASSERT_TRUE(got);
-    EXPECT_FALSE(Client::diagnostics_for(out, example_uri("walk.hal")));  // the open document's own are kept
+    EXPECT_TRUE((*got)["diagnostics"].empty());
+    // walk.hal's action renamed (an unsaved change): sequence.hal cannot play walk
+    std::size_t at = walk.find("action walk") + 11;
+    Position p = position_at(walk, at);
+    c.notify("textDocument/didChange",
+             {{"textDocument", {{"uri", example_uri("walk.hal")}, {"version", 2}}},
+              {"contentChanges", json::array({{{"range", {{"start", {{"line", p.line}, {"character", p.character}}},
+                                                          {"end", {{"line", p.line}, {"character", p.character}}}}},
+                                               {"text", "s"}}})}});
+    out = c.received();
+    got = Client::diagnostics_for(out, example_uri("sequence.hal"));
+    ASSERT_TRUE(got);
+    ASSERT_EQ((*got)["diagnostics"].size(), 1u);
+    EXPECT_EQ((*got)["diagnostics"][0]["code"], "E085");
+    EXPECT_EQ((*got)["diagnostics"][0]["range"]["start"]["line"], position_at(sequence, sequence.find("play walk")).line);
+    // closed: sequence.hal reads walk.hal from disk again
+    c.notify("textDocument/didClose", {{"textDocument", {{"uri", example_uri("walk.hal")}}}});
+    got = Client::diagnostics_for(c.received(), example_uri("sequence.hal"));
+    ASSERT_TRUE(got);
+    EXPECT_TRUE((*got)["diagnostics"].empty());
 }
 
 std::vector<std::string> labels_at(const std::string& text, const std::string& line_start, const std::string& marker,
