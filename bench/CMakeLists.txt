@@ -27,9 +27,17 @@ target_link_libraries(hal_bench_compiler PRIVATE hal_compiler hal_corpus benchma
 add_executable(hal_bench_compose compose_bench.cpp)
 target_link_libraries(hal_bench_compose PRIVATE hal_compose hal_analyzer hal_corpus benchmark::benchmark)
 
+# hal lsp: a change to a 5,000-line script through the server (parse, check
+# with the skeleton, composition, diagnostics as JSON-RPC), ms per change.
+add_executable(hal_bench_lsp lsp_bench.cpp)
+target_link_libraries(hal_bench_lsp PRIVATE hal_lsp benchmark::benchmark)
+target_compile_definitions(hal_bench_lsp PRIVATE HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+
 # CTest runs each benchmark once, briefly, so it cannot rot; figures come from
 # running the program itself.
 if(HAL_BUILD_TESTS)
+  add_test(NAME bench.lsp_runs
+    COMMAND hal_bench_lsp --benchmark_min_time=0.01 --benchmark_filter=BM_LspChangeValid)
   add_test(NAME bench.front_end_runs
     COMMAND hal_bench_front_end --benchmark_min_time=0.01 --benchmark_filter=BM_Parse$)
   add_test(NAME bench.bvh_runs
