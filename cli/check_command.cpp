@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
+#include "diagnostics/json.hpp"
 #include "diagnostics/render.hpp"
 #include "cli/script_front_end.hpp"
 
@@ -26,8 +27,7 @@ int run_check(const CheckOptions& options) {
     bool json = options.format == "json";
     bool io_failed = false;
     std::size_t errors = 0, failed_files = 0;
-    if (json) std::cout << "{\"files\":[";
-    bool first = true;
+    nlohmann::ordered_json report = {{"files", nlohmann::ordered_json::array()}};
     for (const std::string& path : options.files) {
         std::optional<SourceFile> source = read_source(path);
         if (!source) {
@@ -40,19 +40,14 @@ int run_check(const CheckOptions& options) {
         errors += sorted.size();
         failed_files += !sorted.empty();
         if (json) {
-            std::cout << (first ? "" : ",") << "{\"file\":" << json_quote(file.path())
-                      << ",\"errors\":" << sorted.size() << ",\"diagnostics\":[";
-            for (std::size_t k = 0; k < sorted.size(); ++k) {
-                if (k) std::cout << ',';
-                render_json(std::cout, file, sorted[k]);
-            }
-            std::cout << "]}";
-            first = false;
+            nlohmann::ordered_json list = nlohmann::ordered_json::array();
+            for (const Diagnostic& d : sorted) list.push_back(diagnostic_json(file, d));
+            report["files"].push_back({{"file", file.path()}, {"errors", sorted.size()}, {"diagnostics", std::move(list)}});
         } else {
             for (const Diagnostic& d : sorted) render_text(std::cerr, file, d);
         }
     }
-    if (json) std::cout << "]}\n";
+    if (json) std::cout << dump_json(report) << '\n';
     else if (errors)
         std::cerr << (options.files.size() == 1
                           ? fmt::format("hal: {}\n", plural(errors, "error"))

@@ -1,4 +1,5 @@
 #include "diagnostics/render.hpp"
+#include "diagnostics/json.hpp"
 
 #include <fmt/format.h>
 
@@ -70,27 +71,35 @@ std::string json_quote(std::string_view text) {
     return out + "\"";
 }
 
-void render_json(std::ostream& out, const SourceFile& rendered, const Diagnostic& d) {
+nlohmann::ordered_json diagnostic_json(const SourceFile& rendered, const Diagnostic& d) {
     const SourceFile& file = d.file ? *d.file : rendered;
     LineColumn at = file.locate(d.span.begin);
     LineColumn end = file.locate(d.span.end);
-    out << fmt::format(
-        "{{\"file\":{},\"line\":{},\"column\":{},\"end_line\":{},\"end_column\":{},"
-        "\"severity\":\"{}\",\"code\":\"{}\",\"message\":{},\"notes\":[",
-        json_quote(file.path()), at.line, at.column, end.line, end.column,
-        severity_name(d.severity), d.code, json_quote(d.message));
-    for (std::size_t i = 0; i < d.notes.size(); ++i) {
-        const Note& note = d.notes[i];
-        out << (i ? "," : "") << "{\"message\":" << json_quote(note.message);
+    nlohmann::ordered_json notes = nlohmann::ordered_json::array();
+    for (const Note& note : d.notes) {
+        nlohmann::ordered_json n = {{"message", note.message}};
         if (note.span) {
             const SourceFile& where = note.file ? *note.file : file;
-            LineColumn n = where.locate(note.span->begin);
-            if (&where != &file) out << ",\"file\":" << json_quote(where.path());
-            out << fmt::format(",\"line\":{},\"column\":{}", n.line, n.column);
+            LineColumn p = where.locate(note.span->begin);
+            if (&where != &file) n["file"] = where.path();
+            n["line"] = p.line;
+            n["column"] = p.column;
         }
-        out << '}';
+        notes.push_back(std::move(n));
     }
-    out << "]}";
+    return {{"file", file.path()},     {"line", at.line},
+            {"column", at.column},     {"end_line", end.line},
+            {"end_column", end.column}, {"severity", severity_name(d.severity)},
+            {"code", d.code},          {"message", d.message},
+            {"notes", std::move(notes)}};
+}
+
+std::string dump_json(const nlohmann::ordered_json& value) {
+    return value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+void render_json(std::ostream& out, const SourceFile& rendered, const Diagnostic& d) {
+    out << dump_json(diagnostic_json(rendered, d));
 }
 
 void render_plain_error(std::ostream& out, const std::string& message) {

@@ -67,5 +67,16 @@ TEST(Render, JsonEscapesAndLocates) {
     EXPECT_EQ(json_quote(std::string_view("\x01", 1)), "\"\\u0001\"");
 }
 
+TEST(Render, JsonReplacesBytesThatAreNotUtf8) {
+    SourceFile f("x\xC3.hal", "ab");
+    Diagnostic d{Severity::error, "E034", "no joint '\xFF\xFE' (\x08)", {0, 1}, {}};
+    std::ostringstream out;
+    render_json(out, f, d);
+    EXPECT_EQ(out.str(),
+              "{\"file\":\"x\xEF\xBF\xBD.hal\",\"line\":1,\"column\":1,\"end_line\":1,\"end_column\":2,"
+              "\"severity\":\"error\",\"code\":\"E034\",\"message\":\"no joint '\xEF\xBF\xBD\xEF\xBF\xBD' (\\b)\","
+              "\"notes\":[]}");
+}
+
 }  // namespace
 }  // namespace hal
