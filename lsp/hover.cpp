@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "grammar/channel.hpp"
 #include "grammar/kineteme.hpp"
 #include "grammar/number.hpp"
 
@@ -48,6 +49,29 @@ std::string time_text(double frames, std::optional<double> rate) {
     return fmt::format("frame {:g} ({:g} s)", frames, frames / *rate);
 }
 
+// The span of a quantity as written: number and unit.
+Span quantity_span(const SourceFile& file, const ast::Quantity& q) {
+    Span s = file.span_of(q.number);
+    if (!q.unit.empty()) s.end = file.span_of(q.unit).end;
+    return s;
+}
+
+std::string track_text(const ast::TrackName& name) {
+    std::optional<checked::ChannelKind> kind = channel_kind(name.channel);
+    std::string what = !kind ? "not a channel name (E032)"
+                       : *kind == checked::ChannelKind::rotation ? "a rotation, in degrees"
+                                                                 : "a translation, in the skeleton's length unit";
+    return fmt::format("**{}.{}** — joint `{}`, channel `{}`: {}", name.joint, name.channel, name.joint, name.channel,
+                       what);
+}
+
+std::string duration_text(const ast::Quantity& q, std::optional<double> frames, std::optional<double> rate) {
+    std::string written = fmt::format("{}{}", q.number, q.unit);
+    if (!frames) return fmt::format("**{}** — a duration: `f` frames, `s` seconds, `ms` milliseconds", written);
+    if (!rate) return fmt::format("**{}** — {:g} frames", written, *frames);
+    return fmt::format("**{}** — {:g} frames, {:g} s at rate {:g}", written, *frames, *frames / *rate, *rate);
+}
+
 }  // namespace
 
 std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset) {
@@ -64,6 +88,11 @@ std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& scr
             const auto* track = std::get_if<ast::Track>(&entry);
             if (!track) continue;
             std::string name = fmt::format("{}.{}", track->head.name.joint, track->head.name.channel);
+            const ast::TrackName& head = track->head.name;
+            if (!head.joint.empty() && !head.channel.empty()) {
+                Span span{file.span_of(head.joint).begin, file.span_of(head.channel).end};
+                if (offset >= span.begin && offset < span.end) return HoverText{track_text(head), span};
+            }
             if (const auto* word = boost::get<ast::WordBody>(&track->head.body)) {
                 if (!contains(file, word->word, offset)) continue;
                 Span s = file.span_of(word->word);
@@ -86,6 +115,11 @@ std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& scr
                 std::optional<double> displacement = hold && a.displacement.number.empty()
                                                          ? std::optional<double>(0.0)
                                                          : number_of(a.displacement.number);
+                if (!a.duration.number.empty()) {
+                    Span span = quantity_span(file, a.duration);
+                    if (offset >= span.begin && offset < span.end)
+                        return HoverText{duration_text(a.duration, frames, rate), span};
+                }
                 if (contains(file, a.kineteme, offset)) {
                     std::optional<Kineteme> k =
                         a.kineteme.size() == 1 ? kineteme_from_char(a.kineteme[0]) : std::nullopt;

@@ -454,7 +454,15 @@ TEST(LspServer, HoverOnAKineteme) {
               "(0.766667 s) → frame 92.72 (0.772667 s); value 10 → 9");
     EXPECT_EQ(hover(4, 10)["contents"]["value"],
               "**Y** — velocity −, acceleration +: the angle falls, slower and slower\n\nletter 2 of the word of K.rx");
-    EXPECT_TRUE(hover(3, 31).is_null());  // on a duration
+    EXPECT_EQ(hover(3, 31)["contents"]["value"], "**0.5s** — 60 frames, 0.5 s at rate 120");  // a duration
+    EXPECT_EQ(hover(3, 31)["range"],
+              json({{"start", {{"line", 3}, {"character", 30}}}, {"end", {{"line", 3}, {"character", 34}}}}));
+    EXPECT_EQ(hover(3, 50)["contents"]["value"], "**6ms** — 0.72 frames, 0.006 s at rate 120");
+    EXPECT_EQ(hover(3, 3)["contents"]["value"], "**J.rx** — joint `J`, channel `rx`: a rotation, in degrees");
+    EXPECT_EQ(hover(3, 3)["range"],
+              json({{"start", {{"line", 3}, {"character", 2}}}, {"end", {{"line", 3}, {"character", 6}}}}));
+    EXPECT_EQ(hover(4, 4)["contents"]["value"], "**K.rx** — joint `K`, channel `rx`: a rotation, in degrees");
+    EXPECT_TRUE(hover(3, 36).is_null());  // on a displacement
     EXPECT_TRUE(hover(1, 1).is_null());
 }
 
