@@ -118,6 +118,29 @@ else()
   message(STATUS "The Neovim test of hal lsp is off: install neovim (.ci/install-deps)")
 endif()
 
+# ---- the TextMate grammar (editors/vscode/syntaxes/): the scopes of every
+# token of the examples and of tests/editors/all_tokens.hal, through
+# vscode-textmate and vscode-oniguruma (pinned, from npm, by .ci/install-deps
+# into HAL_TEXTMATE_MODULES), must equal tests/editors/NAME.scopes
+find_program(HAL_NODE_FOR_TEXTMATE node DOC "Node.js, for the TextMate grammar test")
+set(HAL_TEXTMATE_MODULES "$ENV{HOME}/.cache/hal/textmate/node_modules" CACHE PATH
+    "node_modules holding vscode-textmate and vscode-oniguruma (.ci/install-deps puts them there)")
+if(HAL_NODE_FOR_TEXTMATE AND EXISTS ${HAL_TEXTMATE_MODULES}/vscode-textmate/package.json
+   AND EXISTS ${HAL_TEXTMATE_MODULES}/vscode-oniguruma/package.json)
+  file(GLOB textmate_cases ${CMAKE_SOURCE_DIR}/examples/*.hal ${CMAKE_CURRENT_SOURCE_DIR}/editors/*.hal)
+  foreach(case ${textmate_cases})
+    get_filename_component(name ${case} NAME_WE)
+    add_test(NAME editors.textmate.${name}
+      COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${HAL_TEXTMATE_MODULES}
+              ${HAL_NODE_FOR_TEXTMATE} ${CMAKE_CURRENT_SOURCE_DIR}/editors/tokenize.js
+              ${CMAKE_SOURCE_DIR}/editors/vscode/syntaxes/hal.tmLanguage.json ${case}
+              ${CMAKE_CURRENT_SOURCE_DIR}/editors/${name}.scopes)
+  endforeach()
+else()
+  message(STATUS "The TextMate grammar test is off: install node and, with npm, vscode-textmate and "
+                 "vscode-oniguruma into ${HAL_TEXTMATE_MODULES} (.ci/install-deps)")
+endif()
+
 # ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
 # agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by
 # default when blender, assimp, node and three.js are all installed (decided
