@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "cli/io.hpp"
 #include "cli/script_front_end.hpp"
 #include "cli/skeleton_channels.hpp"
@@ -23,6 +25,29 @@ using json = nlohmann::json;
 constexpr int parse_error = -32700, invalid_request = -32600, method_not_found = -32601, invalid_params = -32602,
               internal_error = -32603, server_not_initialized = -32002;
 
+// LSP's messages nest a few levels; deeper ones are refused before parsing.
+constexpr std::size_t max_nesting = 256;
+
+// The deepest nesting of arrays and objects in JSON text (strings skipped).
+std::size_t nesting(std::string_view text) {
+    std::size_t depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
 // A request that fails with a JSON-RPC error of its own.
 struct RequestError {
     int code;
@@ -42,6 +67,10 @@ std::string path_for(const std::string& uri) { return path_of_uri(uri).value_or(
 Server::Server(std::ostream& out, ServerOptions options) : out_(out), options_(options) {}
 
 void Server::handle(std::string_view body) {
+    if (nesting(body) > max_nesting) {  // copying or walking it would exhaust the stack
+        reply_error(nullptr, invalid_request, fmt::format("the message nests deeper than {} levels", max_nesting));
+        return;
+    }
     json message;
     try {
         message = json::parse(body);
@@ -71,7 +100,9 @@ void Server::dispatch(const json& message) {
         return;
     }
     const std::string method = method_it->get<std::string>();
-    json params = message.value("params", json::object());
+    static const json no_params = json::object();
+    auto params_it = message.find("params");
+    const json& params = params_it != message.end() ? *params_it : no_params;
     if (!has_id) {
         if (id_it != message.end()) {
             reply_error(nullptr, invalid_request, "an id must be a number or a string");

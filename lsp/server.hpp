@@ -14,7 +14,8 @@
 // opened, changed or closed.
 //
 // Contract: handle() never throws and the server never stops answering: a
-// message that is not JSON gets a ParseError reply (id null), a request it
+// message that is not JSON gets a ParseError reply (id null), one nested
+// deeper than 256 levels InvalidRequest (id null), a request it
 // does not know MethodNotFound, a request whose handling fails
 // InternalError; unknown notifications are ignored, and a notification
 // whose handling fails is logged (window/logMessage) and dropped.

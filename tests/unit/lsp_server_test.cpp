@@ -181,6 +181,15 @@ TEST(LspServer, ErrorsAreReplies) {
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0]["error"]["code"], -32700);
     EXPECT_TRUE(out[0]["id"].is_null());
+    c.server.handle("{\"jsonrpc\":\"2.0\",\"id\":9,\"method\":\"initialize\",\"params\":" + std::string(100000, '[') +
+                    std::string(100000, ']') + "}");
+    out = c.received();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0]["error"]["code"], -32600);  // too deep: refused, not a crash
+    c.server.handle("{\"a\":\"" + std::string(1000, '[') + "\",\"jsonrpc\":\"2.0\",\"id\":9,\"method\":\"hal/x\"}");
+    out = c.received();
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0]["error"]["code"], -32601);  // brackets in a string do not count
     c.server.handle("[]");
     out = c.received();
     ASSERT_EQ(out.size(), 1u);
