@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "grammar/channel.hpp"
 #include "grammar/kineteme.hpp"
 #include "grammar/number.hpp"
@@ -65,6 +68,16 @@ std::string track_text(const ast::TrackName& name) {
                        what);
 }
 
+std::string toward(const Eigen::Vector3d& u) {
+    std::vector<int> axes;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(u[i]) >= 0.3 * u.norm()) axes.push_back(i);
+    std::sort(axes.begin(), axes.end(), [&](int a, int b) { return std::abs(u[a]) > std::abs(u[b]); });
+    std::string out;
+    for (int i : axes) out += fmt::format("{}{}{}", out.empty() ? "" : " ", u[i] > 0 ? "+" : "−", "XYZ"[i]);
+    return out;
+}
+
 std::string duration_text(const ast::Quantity& q, std::optional<double> frames, std::optional<double> rate) {
     std::string written = fmt::format("{}{}", q.number, q.unit);
     if (!frames) return fmt::format("**{}** — a duration: `f` frames, `s` seconds, `ms` milliseconds", written);
@@ -74,7 +87,38 @@ std::string duration_text(const ast::Quantity& q, std::optional<double> frames, 
 
 }  // namespace
 
-std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset) {
+std::string limb_motion(const runtime::Skeleton& skeleton, std::string_view joint_name, std::string_view channel) {
+    int j = skeleton.find(joint_name);
+    if (j < 0) return "";
+    std::optional<runtime::ChannelType> type = skeleton.source == runtime::Skeleton::Source::asf
+                                                   ? runtime::channel_from_asf_name(channel)
+                                                   : runtime::channel_from_bvh_name(channel);
+    const runtime::Joint& joint = skeleton.joints[static_cast<std::size_t>(j)];
+    if (!type || std::find(joint.channels.begin(), joint.channels.end(), *type) == joint.channels.end()) return "";
+    Eigen::Vector3d axis = Eigen::Vector3d::Unit(static_cast<int>(runtime::axis_of(*type)));
+    if (!runtime::is_rotation(*type))
+        return fmt::format("a positive value moves {} toward {}", joint.name, toward(axis));
+    axis = joint.pre * axis;  // at the rest pose every joint's frame is the skeleton's
+    std::optional<Eigen::Vector3d> bone;
+    std::string tip;
+    for (const runtime::Joint& child : skeleton.joints)
+        if (child.parent == j) {
+            bone = child.offset;
+            tip = child.name;
+            break;
+        }
+    if (!bone && joint.end_site) {
+        bone = *joint.end_site;
+        tip = fmt::format("the end of {}", joint.name);
+    }
+    if (!bone || bone->norm() == 0) return "";
+    Eigen::Vector3d u = axis.cross(*bone);
+    if (u.norm() < 1e-9 * bone->norm()) return fmt::format("a positive value turns {}'s bone about itself", joint.name);
+    return fmt::format("a positive value moves {} toward {} (at the rest pose, in the skeleton's axes)", tip, toward(u));
+}
+
+std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset,
+                                  const runtime::Skeleton* skeleton) {
     std::optional<double> rate;
     for (const ast::Item& item : script.items)
         if (const auto* r = std::get_if<ast::RateLine>(&item)) {
@@ -91,7 +135,13 @@ std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& scr
             const ast::TrackName& head = track->head.name;
             if (!head.joint.empty() && !head.channel.empty()) {
                 Span span{file.span_of(head.joint).begin, file.span_of(head.channel).end};
-                if (offset >= span.begin && offset < span.end) return HoverText{track_text(head), span};
+                if (offset >= span.begin && offset < span.end) {
+                    std::string text = track_text(head);
+                    std::string joint = head.joint.starts_with("\"") ? ast::unquote(head.joint) : std::string(head.joint);
+                    if (std::string motion = skeleton ? limb_motion(*skeleton, joint, head.channel) : ""; !motion.empty())
+                        text += "\n\n" + motion;
+                    return HoverText{std::move(text), span};
+                }
             }
             if (const auto* word = boost::get<ast::WordBody>(&track->head.body)) {
                 if (!contains(file, word->word, offset)) continue;

@@ -12,6 +12,7 @@
 
 #include "diagnostics/source_file.hpp"
 #include "grammar/ast.hpp"
+#include "runtime/skeleton.hpp"
 
 namespace hal::lsp {
 
@@ -20,7 +21,18 @@ struct HoverText {
     Span span;  // the kineteme's
 };
 
-// The hover at byte `offset` of `file` (parsed as `script`), if it is on a kineteme.
-std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset);
+// The hover at byte `offset` of `file` (parsed as `script`), if it is on a
+// kineteme, an atom's duration or a track name. `skeleton` (the script's, or
+// null) adds to a track name what a positive value does (limb_motion).
+std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset,
+                                  const runtime::Skeleton* skeleton = nullptr);
+
+// What a positive value of the channel does at the rest pose, by forward
+// kinematics: a rotation moves the tip of the joint's bone (its first child,
+// or its end site) along axis × bone — named by the skeleton's axes that
+// carry at least 30% of that motion, largest first ("moves LeftKnee toward
+// −Z"); a translation moves the joint along its axis. "" when the skeleton
+// has no such joint or channel, or the joint has no bone.
+std::string limb_motion(const runtime::Skeleton& skeleton, std::string_view joint, std::string_view channel);
 
 }  // namespace hal::lsp

@@ -286,7 +286,10 @@ json Server::hover(const json& params) {
     SourceFile file(path_for(uri), doc->text);
     Diagnostics diagnostics;
     ast::Script script = parse(file, diagnostics);
-    std::optional<HoverText> found = hover_at(file, script, static_cast<std::uint32_t>(offset));
+    auto it = analyses_.find(uri);
+    const runtime::Skeleton* skeleton =
+        it != analyses_.end() && it->second.front && it->second.front->skeleton ? &*it->second.front->skeleton : nullptr;
+    std::optional<HoverText> found = hover_at(file, script, static_cast<std::uint32_t>(offset), skeleton);
     if (!found) return nullptr;
     return {{"contents", {{"kind", "markdown"}, {"value", found->markdown}}},
             {"range", to_json(range_of(file, found->span))}};

@@ -17,6 +17,8 @@
 #include "grammar/printer.hpp"
 #include "lsp/completion.hpp"
 #include "lsp/documents.hpp"
+#include "lsp/hover.hpp"
+#include "cli/skeleton_channels.hpp"
 #include "lsp/server.hpp"
 #include "lsp/transport.hpp"
 #include "lsp/uri.hpp"
@@ -528,6 +530,35 @@ TEST(LspServer, SymbolsDefinitionsReferences) {
     EXPECT_TRUE(c.request("textDocument/definition", {{"textDocument", {{"uri", "file:///tmp/local.hal"}}},
                                                       {"position", {{"line", 0}, {"character", 1}}}})["result"]
                     .is_null());
+}
+
+TEST(LspHover, WhatAPositiveValueDoesByForwardKinematics) {
+    // examples/skeletons/humanoid.bvh: Y up, facing +Z, the character's left at +X
+    // (walk.hal: a positive hip Xrotation swings the leg backwards, a positive
+    // LeftHip.Zrotation outwards)
+    std::string why;
+    std::optional<runtime::Skeleton> s = cli::load_skeleton(std::string(HAL_EXAMPLES_DIR) + "/skeletons/humanoid.bvh", why);
+    ASSERT_TRUE(s) << why;
+    EXPECT_EQ(limb_motion(*s, "LeftHip", "Xrotation"),
+              "a positive value moves LeftKnee toward −Z (at the rest pose, in the skeleton's axes)");
+    EXPECT_EQ(limb_motion(*s, "LeftHip", "Zrotation"),
+              "a positive value moves LeftKnee toward +X (at the rest pose, in the skeleton's axes)");
+    EXPECT_EQ(limb_motion(*s, "LeftHip", "Yrotation"), "a positive value turns LeftHip's bone about itself");
+    EXPECT_EQ(limb_motion(*s, "Hips", "Xposition"), "a positive value moves Hips toward +X");
+    EXPECT_EQ(limb_motion(*s, "LeftHip", "Xposition"), "");  // not one of its channels
+    EXPECT_EQ(limb_motion(*s, "Nose", "Xrotation"), "");
+
+    Client c;
+    c.initialize();
+    std::string uri = example_uri("walk.hal");
+    std::string text = read_example("walk.hal");
+    c.open(uri, text);
+    Position at = position_at(text, text.find("  LeftHip.Zrotation") + 3);
+    json h = c.request("textDocument/hover", {{"textDocument", {{"uri", uri}}},
+                                              {"position", {{"line", at.line}, {"character", at.character}}}})["result"];
+    EXPECT_EQ(h["contents"]["value"],
+              "**LeftHip.Zrotation** — joint `LeftHip`, channel `Zrotation`: a rotation, in degrees\n\n"
+              "a positive value moves LeftKnee toward +X (at the rest pose, in the skeleton's axes)");
 }
 
 TEST(LspServer, ShutdownThenExit) {
