@@ -312,6 +312,9 @@ json Server::names(const json& params, bool definition) {
     const cli::FrontEnd& front = *analysis_of(uri).front;
     std::size_t offset = offset_at(front.file().text(), position_from(params.at("position")));
     std::optional<std::string> name = action_name_at(front.file(), front.ast(), static_cast<std::uint32_t>(offset));
+    if (!name && definition)
+        if (std::optional<std::string> path = import_at(front.file(), front.ast(), static_cast<std::uint32_t>(offset)))
+            return json::array({{{"uri", uri_of_path(*path)}, {"range", to_json(Range{})}}});
     if (!name) return nullptr;
     bool declaration = !definition && params.value("context", json::object()).value("includeDeclaration", false);
     std::vector<Place> places = definition ? definitions(front.program, *name) : references(front.program, *name, declaration);

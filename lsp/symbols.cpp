@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "lsp/publish.hpp"
 
 namespace hal::lsp {
@@ -59,6 +61,16 @@ std::optional<std::string> action_name_at(const SourceFile& file, const ast::Scr
             if (const auto* play = std::get_if<ast::PlayLine>(&entry); play && plays_action(*play) && on(file, play->name, offset))
                 return std::string(play->name);
     }
+    return std::nullopt;
+}
+
+std::optional<std::string> import_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset) {
+    for (const ast::Item& item : script.items)
+        if (const auto* line = std::get_if<ast::ImportLine>(&item); line && on(file, line->path, offset)) {
+            std::filesystem::path path = ast::unquote(line->path);
+            if (path.is_relative()) path = std::filesystem::path(file.path()).parent_path() / path;
+            return path.lexically_normal().string();
+        }
     return std::nullopt;
 }
 

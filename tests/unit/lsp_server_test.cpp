@@ -495,6 +495,14 @@ TEST(LspServer, SymbolsDefinitionsReferences) {
     Position walk_at = position_at(walk, walk.find("action walk") + 7);
     EXPECT_EQ(def[0]["range"]["start"], json({{"line", walk_at.line}, {"character", walk_at.character}}));
     EXPECT_EQ(def[0]["range"]["end"], json({{"line", walk_at.line}, {"character", walk_at.character + 4}}));
+    // on an import line's path: the file
+    Position import_at = position_at(text, text.find("import \"jump.hal\"") + 9);
+    json on_import = c.request("textDocument/definition",
+                               {{"textDocument", {{"uri", uri}}},
+                                {"position", {{"line", import_at.line}, {"character", import_at.character}}}})["result"];
+    ASSERT_EQ(on_import.size(), 1u);
+    EXPECT_EQ(on_import[0]["uri"], example_uri("jump.hal"));
+    EXPECT_EQ(on_import[0]["range"]["start"], json({{"line", 0}, {"character", 0}}));
     // references: sequence.hal plays walk once, and does not define it
     where["context"] = {{"includeDeclaration", true}};
     json refs = c.request("textDocument/references", where)["result"];
