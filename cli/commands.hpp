@@ -31,5 +31,6 @@ void add_encode_command(CLI::App& app, int& status);
 void add_decode_command(CLI::App& app, int& status);
 void add_plot_command(CLI::App& app, int& status);
 void add_view_command(CLI::App& app, int& status);
+void add_lsp_command(CLI::App& app, int& status);
 
 }  // namespace hal::cli

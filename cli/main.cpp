@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     hal::cli::add_decode_command(app, status);
     hal::cli::add_plot_command(app, status);
     hal::cli::add_view_command(app, status);
+    hal::cli::add_lsp_command(app, status);
 
     auto is_subcommand = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({}))

@@ -36,6 +36,7 @@ add_executable(hal_unit_tests
   unit/gait_words_test.cpp
   unit/holds_test.cpp
   unit/kineteme_test.cpp
+  unit/lsp_server_test.cpp
   unit/lowpass_test.cpp
   unit/measures_corpus_test.cpp
   unit/mirror_test.cpp
@@ -64,9 +65,8 @@ add_executable(hal_unit_tests
   unit/unwrap_test.cpp
   unit/view_invariance_test.cpp
   unit/viewer_page_test.cpp
-  unit/cli_io_test.cpp
-  ${CMAKE_SOURCE_DIR}/cli/io.cpp)  # the commands' file helpers (cli/io.hpp), tested alone
-target_link_libraries(hal_unit_tests PRIVATE hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
+  unit/cli_io_test.cpp)  # cli_io_test: the commands' file helpers (cli/io.hpp, in hal_front_end), tested alone
+target_link_libraries(hal_unit_tests PRIVATE hal_lsp hal_front_end hal_compose hal_corpus hal_grammar hal_runtime hal_analyzer hal_codec hal_compiler hal_compression
   hal_figures hal_metrics hal_measures hal_viewer GTest::gtest GTest::gtest_main)
 target_compile_definitions(hal_unit_tests PRIVATE
   HAL_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
@@ -115,6 +115,45 @@ add_test(NAME docs.commands_are_checked
   COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_commands.py
           -DHAL=$<TARGET_FILE:hal> -DDOCUMENT=${CMAKE_CURRENT_SOURCE_DIR}/docs/bad_commands.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/expect_doc_command_problems.cmake)
+
+# ---- hal lsp: the real process over pipes, against hal check and hal fmt ----
+add_test(NAME lsp.protocol
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lsp/lsp_client.py $<TARGET_FILE:hal> ${CMAKE_SOURCE_DIR})
+set_tests_properties(lsp.protocol PROPERTIES TIMEOUT 600)
+# a real client: headless Neovim (Debian's neovim, .ci/install-deps) reads the diagnostics
+find_program(HAL_NVIM nvim DOC "Neovim, the real client of the hal lsp test")
+if(HAL_NVIM)
+  foreach(case skeleton_unknown_joint_and_channel skeleton_e098_pairs)
+    add_test(NAME lsp.neovim.${case}
+      COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lsp/nvim_test.py ${HAL_NVIM} $<TARGET_FILE:hal>
+              ${CMAKE_CURRENT_SOURCE_DIR}/lang/${case}.hal ${CMAKE_CURRENT_BINARY_DIR}/lsp_neovim)
+  endforeach()
+else()
+  message(STATUS "The Neovim test of hal lsp is off: install neovim (.ci/install-deps)")
+endif()
+
+# ---- the TextMate grammar (editors/vscode/syntaxes/): the scopes of every
+# token of the examples and of tests/editors/all_tokens.hal, through
+# vscode-textmate and vscode-oniguruma (pinned, from npm, by .ci/install-deps
+# into HAL_TEXTMATE_MODULES), must equal tests/editors/NAME.scopes
+find_program(HAL_NODE_FOR_TEXTMATE node DOC "Node.js, for the TextMate grammar test")
+set(HAL_TEXTMATE_MODULES "$ENV{HOME}/.cache/hal/textmate/node_modules" CACHE PATH
+    "node_modules holding vscode-textmate and vscode-oniguruma (.ci/install-deps puts them there)")
+if(HAL_NODE_FOR_TEXTMATE AND EXISTS ${HAL_TEXTMATE_MODULES}/vscode-textmate/package.json
+   AND EXISTS ${HAL_TEXTMATE_MODULES}/vscode-oniguruma/package.json)
+  file(GLOB textmate_cases ${CMAKE_SOURCE_DIR}/examples/*.hal ${CMAKE_CURRENT_SOURCE_DIR}/editors/*.hal)
+  foreach(case ${textmate_cases})
+    get_filename_component(name ${case} NAME_WE)
+    add_test(NAME editors.textmate.${name}
+      COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${HAL_TEXTMATE_MODULES}
+              ${HAL_NODE_FOR_TEXTMATE} ${CMAKE_CURRENT_SOURCE_DIR}/editors/tokenize.js
+              ${CMAKE_SOURCE_DIR}/editors/vscode/syntaxes/hal.tmLanguage.json ${case}
+              ${CMAKE_CURRENT_SOURCE_DIR}/editors/${name}.scopes)
+  endforeach()
+else()
+  message(STATUS "The TextMate grammar test is off: install node and, with npm, vscode-textmate and "
+                 "vscode-oniguruma into ${HAL_TEXTMATE_MODULES} (.ci/install-deps)")
+endif()
 
 # ---- interop: Blender, three.js and Assimp load the BVH we write, and our FK
 # agrees with Blender's (tests/interop/, label interop, docs/interop.md). ON by

@@ -792,3 +792,9 @@ else()
     STDERR "^hal: error: this hal was built without three\\.js, which hal view inlines into its pages: install it with 'bash \\.ci/install-deps' and configure the build again \\(docs/view\\.md\\)\n$"
     ABSENT page.html)
 endif()
+# hal lsp (docs/editors.md; the protocol itself: tests/lsp/, LspServer.*)
+hal_cli_test(lsp_help ARGS lsp --help STATUS 0 STDOUT "--no-skeleton.*--stdio.*docs/editors\\.md.*Exit status: 0")
+hal_cli_test(lsp_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*lsp")
+hal_cli_test(lsp_shutdown_exit ARGS lsp STATUS 0 INPUT ${src}/tests/lsp/shutdown_exit.jsonrpc
+  STDOUT "\"capabilities\".*Content-Length: 38.*{\"id\":2,\"jsonrpc\":\"2\\.0\",\"result\":null}$")
+hal_cli_test(lsp_exit_without_shutdown ARGS lsp STATUS 1 INPUT ${src}/tests/lsp/exit_without_shutdown.jsonrpc)
