@@ -121,12 +121,13 @@ void draw_border_values(plot::Canvas& canvas, const TrackPanel& p, const TrackPl
         const Point at{l.time(pl.borders[i]), pl.value(pl.values[i])};
         dots.push_back(at);
         // velocity signs before and after the border (0: none, or a hold)
-        const int before = i > 0 ? velocity_sign(atoms[i - 1].kineteme) : 0;
+        // (borders may outnumber the atoms' when the curve outlasts the track)
+        const int before = i > 0 && i - 1 < atoms.size() ? velocity_sign(atoms[i - 1].kineteme) : 0;
         const int after = i < atoms.size() ? velocity_sign(atoms[i].kineteme) : 0;
         bool above;
         HAlign h;
         if (i == 0) above = after <= 0, h = HAlign::start;
-        else if (i == atoms.size()) above = before >= 0, h = HAlign::end;
+        else if (i + 1 == pl.borders.size()) above = before >= 0, h = HAlign::end;
         else if (before > 0 && after < 0) above = true, h = HAlign::middle;    // a peak
         else if (before < 0 && after > 0) above = false, h = HAlign::middle;   // a valley
         else if (before > 0 || after > 0) above = true, h = HAlign::end;       // rising: the space up-left

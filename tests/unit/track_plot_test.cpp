@@ -235,7 +235,7 @@ TEST(TrackPlot, TheLegendNamesTheCurvesAndHoldsOnlyWhenThereAreSome) {
     EXPECT_EQ(svg.find(">H (hold)</text>"), std::string::npos);
     plot.panels[0].raw = plot.panels[0].curve;
     plot.panels[0].track = track({{Kineteme::H, 15, 0}, {Kineteme::B, 45, 20}}, 0);
-    svg = render(plot, l, plot::ImageFormat::svg);
+    svg = render(plot, track_plot_layout(plot, 900, track_plot_default_height(1)), plot::ImageFormat::svg);
     EXPECT_NE(svg.find(">raw capture</text>"), std::string::npos);
     EXPECT_NE(svg.find(">H (hold)</text>"), std::string::npos);
     test::Image image(render(plot, track_plot_layout(plot, 900, track_plot_default_height(1)), plot::ImageFormat::png));
