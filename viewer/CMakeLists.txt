@@ -35,4 +35,4 @@ add_custom_command(OUTPUT ${assets_cpp}
   VERBATIM)
 
 add_library(hal_viewer page.cpp ${assets_cpp})
-target_link_libraries(hal_viewer PUBLIC hal_compiler hal_metrics hal_runtime hal_grammar fmt::fmt)
+target_link_libraries(hal_viewer PUBLIC hal_compiler hal_metrics hal_runtime hal_grammar hal_diagnostics fmt::fmt)

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "compiler/compile.hpp"
+#include "diagnostics/render.hpp"
 #include "runtime/forward_kinematics.hpp"
 #include "viewer/assets.hpp"
 
@@ -52,22 +53,12 @@ std::string base64(std::string_view bytes) {
 }
 
 std::string script_safe_json_string(std::string_view text) {
-    std::string out = "\"";
-    for (char c : text) {
-        unsigned char u = static_cast<unsigned char>(c);
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
-        case '<': case '>': case '&': out += fmt::format("\\u{:04x}", u); break;
-        default:
-            if (u < 0x20) out += fmt::format("\\u{:04x}", u);
-            else out += c;
-        }
+    // json_quote's escapes never contain '<', '>' or '&': escaping them after is exact
+    std::string out;
+    for (char c : json_quote(text)) {
+        if (c == '<' || c == '>' || c == '&') out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
+        else out += c;
     }
-    out += '"';
     return out;
 }
 
