@@ -19,8 +19,8 @@ void add_lsp_command(CLI::App& app, int& status) {
     auto options = std::make_shared<LspOptions>();
     CLI::App* sub = app.add_subcommand(
         "lsp", "Language server (LSP) for .hal files over standard input and output, for editors");
-    sub->add_flag("!--no-skeleton", options->skeleton,
-                  "Do not check the tracks against the script's skeleton file");
+    sub->add_flag_callback("--no-skeleton", [options] { options->skeleton = false; },
+                           "Do not check the tracks against the script's skeleton file");
     sub->add_flag("--stdio", options->stdio, "Talk over standard input and output (the default and only transport)");
     sub->footer("Started by an editor, not by hand: it reads JSON-RPC messages with Content-Length headers on\n"
                 "standard input and answers on standard output. Diagnostics (as 'hal check', on open and on every\n"
