@@ -2,6 +2,8 @@
 # and what it needs (file I/O, skeletons): for the commands and for hal lsp.
 add_library(hal_front_end STATIC
   io.cpp
+  problems.cpp
+  json_output.cpp
   load_motion.cpp
   skeleton_channels.cpp
   mirror_rules.cpp

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
+#include "cli/json_output.hpp"
 #include "diagnostics/error_budget.hpp"
 #include "diagnostics/json.hpp"
 #include "diagnostics/render.hpp"
@@ -28,7 +29,7 @@ int run_check(const CheckOptions& options) {
     bool json = options.format == "json";
     bool io_failed = false;
     std::size_t errors = 0, failed_files = 0;
-    nlohmann::ordered_json report = {{"files", nlohmann::ordered_json::array()}};
+    Json report = {{"files", Json::array()}};
     for (const std::string& path : options.files) {
         std::string error;
         std::optional<SourceFile> source = read_source(path, error);
@@ -36,8 +37,7 @@ int run_check(const CheckOptions& options) {
             render_plain_error(std::cerr, error);
             io_failed = true;
             if (json) {  // the JSON carries it too, as a problem without a position
-                nlohmann::ordered_json problem = {{"file", path}, {"severity", "error"}, {"message", error}};
-                report["files"].push_back({{"file", path}, {"errors", 1}, {"diagnostics", nlohmann::ordered_json::array({std::move(problem)})}});
+                report["files"].push_back(file_problems_json(path, {plain_error_json(path, error)}));
             }
             continue;
         }
@@ -47,14 +47,14 @@ int run_check(const CheckOptions& options) {
         errors += sorted.size();
         failed_files += !sorted.empty();
         if (json) {
-            nlohmann::ordered_json list = nlohmann::ordered_json::array();
+            Json list = Json::array();
             for (const Diagnostic& d : sorted) list.push_back(diagnostic_json(file, d));
             report["files"].push_back({{"file", file.path()}, {"errors", sorted.size()}, {"diagnostics", std::move(list)}});
         } else {
             for (const Diagnostic& d : sorted) render_text(std::cerr, file, d);
         }
     }
-    if (json) std::cout << dump_json(report) << '\n';
+    if (json) print_json(report);
     else if (errors)
         std::cerr << (options.files.size() == 1
                           ? fmt::format("hal: {}\n", plural(errors, "error"))

@@ -21,7 +21,9 @@
 #include "cli/progress.hpp"
 #include "compiler/roundtrip.hpp"
 #include "compression/rate_distortion.hpp"
-#include "diagnostics/render.hpp"
+#include "cli/json_output.hpp"
+#include "cli/problems.hpp"
+#include "diagnostics/json.hpp"
 #include "plot/line_chart.hpp"
 
 namespace hal::cli {
@@ -53,7 +55,8 @@ struct ClipResult {
     std::vector<std::vector<Point>> points;  // per method of all_methods, in sweep order
     std::vector<std::vector<Point>> fronts;  // per method
     std::optional<Point> reference;          // kinetology with hal roundtrip's defaults, lossless, smooth
-    std::string reports;                     // what loading reported
+    std::string reports;                     // what loading reported, as text
+    std::vector<Json> problems;              // ... and as JSON, for --format=json
     int status = status_ok;
 };
 
@@ -68,14 +71,16 @@ bool is_reference(const compression::Setting& s) {
 
 void run_clip(const std::string& path, const CompressBenchOptions& o, ClipResult& r) {
     std::ostringstream reports;
-    std::optional<Loaded> loaded = load_motion(path, o.load, r.status, reports);
-    r.reports = reports.str();
-    if (!loaded) return;
-    if (loaded->format == Format::asf || loaded->motion.clip.frames < 2) {
-        r.reports = fmt::format("hal: error: '{}' has no motion to compress (at least 2 frames)\n", path);
+    Problems problems(reports, o.format == "json");
+    std::optional<Loaded> loaded = load_motion(path, o.load, r.status, problems);
+    if (loaded && (loaded->format == Format::asf || loaded->motion.clip.frames < 2)) {
+        problems.error(fmt::format("'{}' has no motion to compress (at least 2 frames)", path), path);
         r.status = loaded->format == Format::asf ? status_usage : status_diagnostics;
-        return;
+        loaded.reset();
     }
+    r.reports = reports.str();
+    r.problems = problems.objects();
+    if (!loaded) return;
     std::error_code ec;
     std::uintmax_t bytes = fs::file_size(path, ec);
     r.capture.emplace(fs::path(path).stem().string(), std::move(loaded->motion), ec ? 0 : bytes);
@@ -186,42 +191,52 @@ void print_text(std::ostream& out, const std::vector<std::string>& paths, const 
     print_equal_sizes(out, results);
 }
 
-void print_json(std::ostream& out, const std::vector<std::string>& paths, const std::vector<ClipResult>& results) {
-    out << "{\"clips\":[";
-    bool first_clip = true;
+// Every point of every clip; the problems of the clips that could not be
+// measured (or of the run) after them, when there are any.
+Json report_json(const std::vector<std::string>& paths, const std::vector<ClipResult>& results,
+                 const std::vector<Json>& problems) {
+    Json clips = Json::array();
     for (std::size_t i = 0; i < results.size(); ++i) {
         const ClipResult& r = results[i];
         if (!r.capture) continue;
         const compression::Capture& c = *r.capture;
-        out << fmt::format("{}{{\"file\":{},\"frames\":{},\"rate\":{},\"dofs\":{},\"file_bytes\":{},\"points\":[",
-                           first_clip ? "" : ",", json_quote(paths[i]), c.motion.clip.frames, c.motion.clip.rate(),
-                           c.dofs(), c.file_bytes);
-        first_clip = false;
-        bool first = true;
+        Json points = Json::array();
         for (std::size_t m = 0; m < r.points.size(); ++m)
             for (const Point& p : r.points[m]) {
                 bool on_front = std::any_of(r.fronts[m].begin(), r.fronts[m].end(), [&](const Point& q) {
                     return q.bytes == p.bytes && q.setting.label() == p.setting.label();
                 });
                 const metrics::MotionError& e = p.error;
-                out << fmt::format(
-                    "{}{{\"method\":\"{}\",\"setting\":{},\"bytes\":{},\"percent_of_file\":{},\"bits_per_dof_second\":{},"
-                    "\"ratio_to_float32\":{},\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"p99_position\":{},"
-                    "\"max_position\":{},\"height\":{},\"on_curve\":{}}}",
-                    first ? "" : ",", method_name(p.setting.method), json_quote(p.setting.label()), p.bytes,
-                    p.percent_of_file(c), p.bits_per_dof_second(c), p.ratio_to_float32(c), e.mean_angle, e.max_angle,
-                    e.mean_position, e.p99_position, e.max_position, e.height, on_front ? "true" : "false");
-                first = false;
+                points.push_back({{"method", std::string(method_name(p.setting.method))},
+                                  {"setting", p.setting.label()},
+                                  {"bytes", p.bytes},
+                                  {"percent_of_file", p.percent_of_file(c)},
+                                  {"bits_per_dof_second", p.bits_per_dof_second(c)},
+                                  {"ratio_to_float32", p.ratio_to_float32(c)},
+                                  {"mean_angle", e.mean_angle},
+                                  {"max_angle", e.max_angle},
+                                  {"mean_position", e.mean_position},
+                                  {"p99_position", e.p99_position},
+                                  {"max_position", e.max_position},
+                                  {"height", e.height},
+                                  {"on_curve", on_front}});
             }
-        out << "]}";
+        clips.push_back({{"file", paths[i]},
+                         {"frames", c.motion.clip.frames},
+                         {"rate", c.motion.clip.rate()},
+                         {"dofs", c.dofs()},
+                         {"file_bytes", c.file_bytes},
+                         {"points", std::move(points)}});
     }
-    out << "]}\n";
+    Json report = {{"clips", std::move(clips)}};
+    if (!problems.empty()) add_problems(report, problems);
+    return report;
 }
 
 // One clip's rate–distortion figure: every method's curve, size (% of the
 // file, log) against mean angle error (degrees, log), like the paper's
 // Figs. 14-15, with the kinetology codec at hal roundtrip's defaults marked.
-int draw_curves(const std::string& path, const ClipResult& r) {
+int draw_curves(const std::string& path, const ClipResult& r, Problems& problems) {
     const compression::Capture& c = *r.capture;
     plot::LineChart chart;
     chart.title = fmt::format("{}: size against error", c.name);
@@ -247,34 +262,51 @@ int draw_curves(const std::string& path, const ClipResult& r) {
     }
     plot::Canvas canvas(720, 480);
     plot::draw_line_chart(canvas, chart, {0, 0, 720, 480});
-    return write_figure(canvas, path);
+    return write_figure(canvas, path, problems);
 }
 
-int run_compress_bench(CompressBenchOptions& o) {
+// Problems of the run (options, the list, the figures) go to `problems` and
+// name no file, or the file they are about; each clip's are in its result.
+// With --format=json every problem is in the document: in the report, or,
+// when the run stops before one, in a document of no clips on standard output.
+int run_compress_bench(CompressBenchOptions& o, Problems& problems) {
+    const bool json = o.format == "json";
+    std::vector<std::string> paths;
+    std::vector<ClipResult> results;
+    auto stop = [&](int status) {
+        if (json) {
+            std::vector<Json> all;
+            for (const ClipResult& r : results) all.insert(all.end(), r.problems.begin(), r.problems.end());
+            all.insert(all.end(), problems.objects().begin(), problems.objects().end());
+            print_json(Json{{"clips", Json::array()}, {"errors", all.size()}, {"diagnostics", std::move(all)}});
+        }
+        return status;
+    };
     if (o.rate_given) {
         if (std::string problem = rate_problem(o.rate); !problem.empty()) {
-            render_plain_error(std::cerr, problem);
-            return status_usage;
+            problems.error(problem);
+            return stop(status_usage);
         }
         o.load.rate = o.rate;
     }
     if (o.jobs < 1) {
-        render_plain_error(std::cerr, "--jobs must be at least 1");
-        return status_usage;
+        problems.error("--jobs must be at least 1");
+        return stop(status_usage);
     }
     std::string error;
     std::optional<std::vector<std::string>> gathered = inputs_and_list(o.inputs, o.list, error);
     if (!gathered) {
-        render_plain_error(std::cerr, error);
-        return status_usage;
+        problems.error(error, o.list);
+        return stop(status_usage);
     }
-    std::vector<std::string> paths = std::move(*gathered);
+    paths = std::move(*gathered);
     if (paths.empty()) {
-        render_plain_error(std::cerr, o.list.empty() ? "no capture to compress: give files or --list"
-                                                     : fmt::format("--list '{}' names no file", o.list));
-        return status_usage;
+        problems.error(o.list.empty() ? "no capture to compress: give files or --list"
+                                      : fmt::format("--list '{}' names no file", o.list),
+                       o.list);
+        return stop(status_usage);
     }
-    std::vector<ClipResult> results(paths.size());
+    results.resize(paths.size());
     Progress progress(std::cerr, Progress::style_for(2, o.quiet), paths.size());
     run_parallel(paths.size(), static_cast<unsigned>(o.jobs), [&](std::size_t i) {
         progress.started(paths[i]);
@@ -283,6 +315,7 @@ int run_compress_bench(CompressBenchOptions& o) {
         } catch (const std::exception& e) {
             results[i].capture.reset();
             results[i].reports = fmt::format("hal: error: {}\n", e.what());
+            if (json) results[i].problems = {plain_error_json(paths[i], e.what())};
             results[i].status = status_diagnostics;
         }
         if (results[i].capture) {
@@ -303,26 +336,31 @@ int run_compress_bench(CompressBenchOptions& o) {
         std::error_code ec;
         fs::create_directories(o.plots, ec);
         if (ec) {
-            render_plain_error(std::cerr, fmt::format("cannot create '{}': {}", o.plots, ec.message()));
-            return status_usage;
+            problems.error(fmt::format("cannot create '{}': {}", o.plots, ec.message()), o.plots);
+            return stop(status_usage);
         }
         int drawn = status_ok;
         for (const ClipResult& r : results)
             if (r.capture && drawn == status_ok)
-                drawn = draw_curves((fs::path(o.plots) / (r.capture->name + "." + o.plot_format)).string(), r);
+                drawn = draw_curves((fs::path(o.plots) / (r.capture->name + "." + o.plot_format)).string(), r, problems);
         plot::release_caches();
-        if (drawn != status_ok) return drawn;
+        if (drawn != status_ok) return stop(drawn);
     }
-    std::ostringstream text;
-    if (o.format == "json") print_json(text, paths, results);
-    else print_text(text, paths, results);
-    if (o.output.empty()) {
-        std::cout << text.str();
+    std::string text;
+    if (json) {
+        std::vector<Json> all;
+        for (const ClipResult& r : results) all.insert(all.end(), r.problems.begin(), r.problems.end());
+        text = json_text(report_json(paths, results, all));
     } else {
-        if (!write_file_atomically(o.output, text.str(), error)) {
-            render_plain_error(std::cerr, error);
-            return status_usage;
-        }
+        std::ostringstream out;
+        print_text(out, paths, results);
+        text = out.str();
+    }
+    if (o.output.empty()) {
+        std::cout << text;
+    } else if (!write_file_atomically(o.output, text, error)) {
+        problems.error(error, o.output);
+        return stop(status_usage);
     }
     return status;
 }
@@ -358,7 +396,8 @@ void add_compress_bench_command(CLI::App& app, int& status) {
         "capture (docs/error_metrics.md). Exit status: 0 success, 1 an input has problems, 2 usage or I/O error.");
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
-        status = run_compress_bench(*options);
+        Problems problems(std::cerr, options->format == "json");
+        status = run_compress_bench(*options, problems);
     });
 }
 

@@ -19,7 +19,8 @@
 #include "cli/load_motion.hpp"
 #include "cli/motion_input.hpp"
 #include "compiler/compile.hpp"
-#include "diagnostics/render.hpp"
+#include "cli/json_output.hpp"
+#include "cli/problems.hpp"
 #include "metrics/motion_diff.hpp"
 
 namespace hal::cli {
@@ -98,27 +99,38 @@ void print_text(const Report& r) {
     print_error_text(std::cout, d.error);
 }
 
-std::string input_json(const Input& in) {
-    return fmt::format("{{\"file\":{},\"script\":{},\"frames\":{},\"rate\":{}}}", json_quote(in.path),
-                       in.script ? "true" : "false", in.frames, in.rate);
+Json input_json(const Input& in) {
+    return {{"file", in.path}, {"script", in.script}, {"frames", in.frames}, {"rate", in.rate}};
 }
 
-void print_json(const Report& r) {
+// The report; with the problems when it is printed although the command fails
+// (--fail-above).
+void print_json_report(const Report& r, const Problems& problems) {
     const metrics::MotionDiff& d = r.diff;
-    std::string resampled = r.resampled ? fmt::format("\"{}\"", r.resampled) : "null";
-    std::string how = !r.resampled ? "null" : r.compiled ? "\"compiled\"" : "\"linear\"";
-    std::string first = r.match.offsets_differ ? json_quote(r.match.first_offset) : "null";
-    std::cout << fmt::format(
-        "{{\"a\":{},\"b\":{},\"frames\":{},\"rate\":{},\"resampled\":{},\"resampling\":{},\"frames_a\":{},"
-        "\"frames_b\":{},\"common_span\":{},\"offsets_differ\":{},\"first_offset\":{},\"max_offset\":{},{}}}\n",
-        input_json(r.a), input_json(r.b), d.error.frames, 1 / d.frame_time, resampled, how, d.frames_a, d.frames_b,
-        d.frames_a != d.frames_b ? "true" : "false", r.match.offsets_differ, first, r.match.max_offset,
-        error_json_members(d.error));
+    Json report = {{"a", input_json(r.a)},
+                   {"b", input_json(r.b)},
+                   {"frames", d.error.frames},
+                   {"rate", 1 / d.frame_time},
+                   {"resampled", r.resampled ? Json(std::string(1, r.resampled)) : Json(nullptr)},
+                   {"resampling", !r.resampled ? Json(nullptr) : Json(r.compiled ? "compiled" : "linear")},
+                   {"frames_a", d.frames_a},
+                   {"frames_b", d.frames_b},
+                   {"common_span", d.frames_a != d.frames_b},
+                   {"offsets_differ", r.match.offsets_differ},
+                   {"first_offset", r.match.offsets_differ ? Json(r.match.first_offset) : Json(nullptr)},
+                   {"max_offset", r.match.max_offset}};
+    add_error_json(report, d.error);
+    if (problems.count()) add_problems(report, problems.objects());
+    print_json(report);
 }
 
-int run_diff(const DiffOptions& o) {
+// Every problem goes to `problems`: a problem of one input names it, one of
+// the options or of the pair names no file. With --format=json the caller
+// prints them ({"a","b","errors","diagnostics"}) unless the report was
+// printed (`printed`), with them in it.
+int run_diff(const DiffOptions& o, Problems& problems, bool& printed) {
     if (std::string problem = check_options(o); !problem.empty()) {
-        render_plain_error(std::cerr, problem);
+        problems.error(problem);
         return status_usage;
     }
     MotionInputOptions load;
@@ -127,19 +139,19 @@ int run_diff(const DiffOptions& o) {
     load.compile.method = *compiler::method_from_name(o.method);
     load.compile.ends = *compiler::ends_from_name(o.ends);
     int status = status_ok;
-    std::optional<MotionInput> a = load_motion_input(o.a, load, status);
+    std::optional<MotionInput> a = load_motion_input(o.a, load, status, problems);
     if (!a) return status;
-    std::optional<MotionInput> b = load_motion_input(o.b, load, status);
+    std::optional<MotionInput> b = load_motion_input(o.b, load, status, problems);
     if (!b) return status;
     for (const MotionInput* in : {&*a, &*b})
         if (in->motion.clip.frames == 0) {
-            render_plain_error(std::cerr, fmt::format("'{}' has no frames: nothing to compare", in->path));
+            problems.error(fmt::format("'{}' has no frames: nothing to compare", in->path), in->path);
             return status_diagnostics;
         }
     Report r{Input(*a), Input(*b), {}, metrics::match_skeletons(a->motion.skeleton, b->motion.skeleton, fmt::format("'{}'", o.a),
                                                      fmt::format("'{}'", o.b))};
     if (!r.match.mismatch.empty()) {
-        render_plain_error(std::cerr, fmt::format("the skeletons differ: {}", r.match.mismatch));
+        problems.error(fmt::format("the skeletons differ: {}", r.match.mismatch));
         return status_diagnostics;
     }
     std::vector<analyzer::Dof> dofs;
@@ -147,8 +159,8 @@ int run_diff(const DiffOptions& o) {
         std::string error;
         std::optional<std::vector<analyzer::Dof>> selected = analyzer::select_dofs(a->motion.skeleton, o.dofs, error);
         if (!selected || selected->empty()) {
-            render_plain_error(std::cerr, selected ? fmt::format("--dof '{}' selects no channel", o.dofs)
-                                                   : fmt::format("--dof: {}", error));
+            problems.error(selected ? fmt::format("--dof '{}' selects no channel", o.dofs)
+                                    : fmt::format("--dof: {}", error));
             return status_usage;
         }
         dofs = std::move(*selected);
@@ -174,8 +186,7 @@ int run_diff(const DiffOptions& o) {
         }
     }
     r.diff = metrics::diff_motions(a->motion, b->motion, dofs);
-    if (o.format == "json") print_json(r);
-    else print_text(r);
+    int status_out = status_ok;
     if (o.fail_above_given && r.diff.error.max_angle > o.fail_above) {
         const auto worst = std::max_element(r.diff.error.dofs.begin(), r.diff.error.dofs.end(),
                                             [](const metrics::DofError& x, const metrics::DofError& y) {
@@ -184,11 +195,14 @@ int run_diff(const DiffOptions& o) {
                                                 };
                                                 return angle(x) < angle(y);
                                             });
-        render_plain_error(std::cerr, fmt::format("the motions differ by up to {:.3f} deg ({}), more than --fail-above {:g}",
-                                                  r.diff.error.max_angle, worst->track, o.fail_above));
-        return status_diagnostics;
+        problems.error(fmt::format("the motions differ by up to {:.3f} deg ({}), more than --fail-above {:g}",
+                                   r.diff.error.max_angle, worst->track, o.fail_above));
+        status_out = status_diagnostics;
     }
-    return status_ok;
+    if (o.format == "json") print_json_report(r, problems);
+    else print_text(r);
+    printed = true;
+    return status_out;
 }
 
 }  // namespace
@@ -231,7 +245,13 @@ void add_diff_command(CLI::App& app, int& status) {
         options->action_given = action->count() > 0;
         options->method_given = method->count() > 0;
         options->ends_given = ends->count() > 0;
-        status = run_diff(*options);
+        Problems problems(std::cerr, options->format == "json");
+        bool printed = false;
+        status = run_diff(*options, problems, printed);
+        // --format=json: the JSON carries every error
+        if (problems.json() && problems.count() && !printed)
+            print_json(Json{{"a", options->a}, {"b", options->b}, {"errors", problems.count()},
+                            {"diagnostics", problems.objects()}});
     });
 }
 

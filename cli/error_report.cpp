@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include "diagnostics/render.hpp"
 
 namespace hal::cli {
 
@@ -31,18 +30,23 @@ void print_error_text(std::ostream& out, const metrics::MotionError& e, const st
     }
 }
 
-std::string error_json_members(const metrics::MotionError& e, const std::vector<std::size_t>* atoms) {
-    std::string out = fmt::format(
-        "\"mean_angle\":{},\"max_angle\":{},\"mean_position\":{},\"p99_position\":{},\"max_position\":{},\"height\":{},"
-        "\"dofs\":[",
-        e.mean_angle, e.max_angle, e.mean_position, e.p99_position, e.max_position, e.height);
+void add_error_json(Json& report, const metrics::MotionError& e, const std::vector<std::size_t>* atoms) {
+    report["mean_angle"] = e.mean_angle;
+    report["max_angle"] = e.max_angle;
+    report["mean_position"] = e.mean_position;
+    report["p99_position"] = e.p99_position;
+    report["max_position"] = e.max_position;
+    report["height"] = e.height;
+    Json dofs = Json::array();
     for (std::size_t i = 0; i < e.dofs.size(); ++i) {
         const metrics::DofError& d = e.dofs[i];
-        out += fmt::format("{}{{\"track\":{},\"kind\":\"{}\",{}\"mean\":{},\"max\":{}}}", i ? "," : "", json_quote(d.track),
-                           kind_name(d.kind), atoms ? fmt::format("\"atoms\":{},", (*atoms)[i]) : std::string(), d.mean,
-                           d.max);
+        Json dof = {{"track", d.track}, {"kind", kind_name(d.kind)}};
+        if (atoms) dof["atoms"] = (*atoms)[i];
+        dof["mean"] = d.mean;
+        dof["max"] = d.max;
+        dofs.push_back(std::move(dof));
     }
-    return out + "]";
+    report["dofs"] = std::move(dofs);
 }
 
 }  // namespace hal::cli

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/json_output.hpp"
 #include "metrics/motion_error.hpp"
 
 namespace hal::cli {
@@ -22,9 +23,9 @@ const char* kind_name(checked::ChannelKind kind);
 void print_error_text(std::ostream& out, const metrics::MotionError& error,
                       const std::vector<std::size_t>* atoms = nullptr);
 
-// The JSON members, without braces: "mean_angle":..,"max_angle":..,
-// "mean_position":..,"p99_position":..,"max_position":..,"height":..,
-// "dofs":[{"track":..,"kind":..,("atoms":..,)"mean":..,"max":..},...].
-std::string error_json_members(const metrics::MotionError& error, const std::vector<std::size_t>* atoms = nullptr);
+// Adds the JSON members to `report`, in this order: "mean_angle",
+// "max_angle", "mean_position", "p99_position", "max_position", "height",
+// "dofs":[{"track","kind",("atoms",)"mean","max"},...].
+void add_error_json(Json& report, const metrics::MotionError& error, const std::vector<std::size_t>* atoms = nullptr);
 
 }  // namespace hal::cli

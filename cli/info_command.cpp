@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/load_motion.hpp"
-#include "diagnostics/render.hpp"
+#include "cli/json_output.hpp"
 #include "runtime/forward_kinematics.hpp"
 
 namespace hal::cli {
@@ -71,46 +71,45 @@ void print_text(const InfoOptions& o, const Loaded& l, Size size) {
     }
 }
 
-void print_json(const InfoOptions& o, const Loaded& l, Size size) {
+void print_json_report(const InfoOptions& o, const Loaded& l, Size size) {
     const runtime::Skeleton& s = l.motion.skeleton;
     const runtime::Clip& c = l.motion.clip;
-    std::cout << fmt::format("{{\"file\":{},\"format\":\"{}\",", json_quote(o.file), format_name(l.format));
-    if (!l.skeleton_path.empty()) std::cout << fmt::format("\"skeleton\":{},", json_quote(l.skeleton_path));
-    std::cout << fmt::format("\"joint_count\":{},\"channel_count\":{},", s.joints.size(), s.channel_count());
-    if (l.format != Format::asf)
-        std::cout << fmt::format("\"frames\":{},\"rate\":{},\"duration\":{},", c.frames, c.rate(),
-                                 static_cast<double>(c.frames) * c.frame_time);
-    std::cout << fmt::format("\"height\":{},\"span\":{},\"joints\":[", size.height, size.span);
-    for (std::size_t j = 0; j < s.joints.size(); ++j) {
-        const runtime::Joint& joint = s.joints[j];
-        std::cout << fmt::format("{}{{\"name\":{},\"parent\":{},\"offset\":[{},{},{}],\"channels\":[", j ? "," : "",
-                                 json_quote(joint.name),
-                                 joint.parent < 0 ? std::string("null") : json_quote(s.joints[joint.parent].name),
-                                 joint.offset.x(), joint.offset.y(), joint.offset.z());
-        for (std::size_t k = 0; k < joint.channels.size(); ++k)
-            std::cout << (k ? "," : "")
-                      << json_quote(s.channel_name(joint.channels[k]));
-        std::cout << "]}";
+    Json report = {{"file", o.file}, {"format", format_name(l.format)}};
+    if (!l.skeleton_path.empty()) report["skeleton"] = l.skeleton_path;
+    report["joint_count"] = s.joints.size();
+    report["channel_count"] = s.channel_count();
+    if (l.format != Format::asf) {
+        report["frames"] = c.frames;
+        report["rate"] = c.rate();
+        report["duration"] = static_cast<double>(c.frames) * c.frame_time;
     }
-    std::cout << "]}\n";
+    report["height"] = size.height;
+    report["span"] = size.span;
+    Json joints = Json::array();
+    for (const runtime::Joint& joint : s.joints) {
+        Json channels = Json::array();
+        for (runtime::ChannelType channel : joint.channels) channels.push_back(s.channel_name(channel));
+        joints.push_back({{"name", joint.name},
+                          {"parent", joint.parent < 0 ? Json(nullptr) : Json(s.joints[joint.parent].name)},
+                          {"offset", {joint.offset.x(), joint.offset.y(), joint.offset.z()}},
+                          {"channels", std::move(channels)}});
+    }
+    report["joints"] = std::move(joints);
+    print_json(report);
 }
 
 int run_info(InfoOptions& o) {
     if (o.rate_given) o.load.rate = o.rate;
     int status;
-    std::vector<std::string> problems;
-    std::optional<Loaded> loaded = load_motion(o.file, o.load, status, std::cerr, o.format == "json" ? &problems : nullptr);
+    Problems problems(std::cerr, o.format == "json");
+    std::optional<Loaded> loaded = load_motion(o.file, o.load, status, problems);
     if (!loaded) {
-        if (o.format == "json") {  // the JSON carries every error (check --format=json's form)
-            std::cout << fmt::format("{{\"file\":{},\"errors\":{},\"diagnostics\":[", json_quote(o.file), problems.size());
-            for (std::size_t i = 0; i < problems.size(); ++i) std::cout << (i ? "," : "") << problems[i];
-            std::cout << "]}\n";
-        }
+        if (problems.json()) print_json(file_problems_json(o.file, problems.objects()));  // the JSON carries every error
         return status;
     }
     const Eigen::Vector3d extent = runtime::rest_extent(loaded->motion.skeleton);
     const Size size{extent.y(), std::max(extent.x(), extent.z())};
-    if (o.format == "json") print_json(o, *loaded, size);
+    if (o.format == "json") print_json_report(o, *loaded, size);
     else print_text(o, *loaded, size);
     return status_ok;
 }

@@ -6,12 +6,10 @@
 #include <filesystem>
 #include <limits>
 #include <ostream>
-#include <sstream>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
-#include "diagnostics/render.hpp"
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
 
@@ -20,42 +18,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Where problems go: rendered on a stream, or, for --format=json, as JSON
-// objects (diagnostics there only, plain errors on the stream too).
-struct Reports {
-    std::ostream& out;
-    std::vector<std::string>* json;
-
-    void plain(const std::string& file, const std::string& message) {
-        render_plain_error(out, message);
-        if (!json) return;
-        std::ostringstream object;
-        render_plain_error_json(object, file, message);
-        json->push_back(object.str());
-    }
-};
-
-bool report(Reports& out, const SourceFile& file, const Diagnostics& diagnostics) {
-    for (const Diagnostic& d : diagnostics.sorted()) {
-        if (!out.json) {
-            render_text(out.out, file, d);
-            continue;
-        }
-        std::ostringstream object;
-        render_json(object, file, d);
-        out.json->push_back(object.str());
-    }
+bool report(Problems& out, const SourceFile& file, const Diagnostics& diagnostics) {
+    out.diagnostics(file, diagnostics.sorted());
     return !diagnostics.has_errors();
 }
 
 // read_source, reporting on `out` instead of standard error.
-std::optional<SourceFile> read_source_to(Reports& out, const std::string& path) {
+std::optional<SourceFile> read_source_to(Problems& out, const std::string& path) {
     std::string error;
     std::optional<std::string> text = read_file(path, error);
     if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
         error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
     if (!text) {
-        out.plain(path, error);
+        out.error(error, path);
         return std::nullopt;
     }
     return SourceFile(path, std::move(*text));
@@ -63,7 +38,7 @@ std::optional<SourceFile> read_source_to(Reports& out, const std::string& path) 
 
 // The ASF for `amc`: the given one, else the one its header names (relative
 // to its folder) when that is a file, else the only .asf in its folder.
-std::optional<std::string> find_asf(Reports& out, const std::string& amc, const std::string& given,
+std::optional<std::string> find_asf(Problems& out, const std::string& amc, const std::string& given,
                                     const std::string& header) {
     if (!given.empty()) return given;
     fs::path folder = fs::path(amc).parent_path();
@@ -76,8 +51,9 @@ std::optional<std::string> find_asf(Reports& out, const std::string& amc, const 
     for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec))
         if (format_of(entry.path().string()) == Format::asf) found.push_back(entry.path());
     if (found.size() == 1) return found[0].string();
-    out.plain(amc, fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
-                                        found.empty() ? "no .asf beside it" : "several .asf beside it"));
+    out.error(fmt::format("'{}' needs its skeleton: give --asf FILE ({})", amc,
+                          found.empty() ? "no .asf beside it" : "several .asf beside it"),
+              amc);
     return std::nullopt;
 }
 
@@ -103,17 +79,21 @@ std::optional<Format> format_of(const std::string& path) {
 }
 
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
-                                  std::ostream& stream, std::vector<std::string>* json) {
-    Reports reports{stream, json};
+                                  std::ostream& stream) {
+    Problems problems(stream);
+    return load_motion(path, options, status, problems);
+}
+
+std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status, Problems& reports) {
     status = status_usage;
     std::optional<Format> format = format_of(path);
     if (!format) {
-        reports.plain(path, fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path));
+        reports.error(fmt::format("'{}': unknown format (expected .bvh, .asf or .amc)", path), path);
         return std::nullopt;
     }
     if (options.rate) {
         if (std::string problem = rate_problem(*options.rate); !problem.empty()) {
-            reports.plain(path, problem);
+            reports.error(problem, path);
             return std::nullopt;
         }
     }
@@ -143,7 +123,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
     std::optional<SourceFile> asf_source = read_source_to(reports, asf_path);
     if (!asf_source) return std::nullopt;
     if (std::string_view text = asf_source->text(); text.substr(std::min(text.size(), text.find_first_not_of(" \t\r\n")), 9) == "HIERARCHY") {
-        reports.plain(asf_path, fmt::format("'{}' is a BVH capture, not an ASF skeleton", asf_path));
+        reports.error(fmt::format("'{}' is a BVH capture, not an ASF skeleton", asf_path), asf_path);
         return std::nullopt;  // status 2: the wrong kind of file
     }
     Diagnostics asf_diagnostics;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/problems.hpp"
 #include "runtime/clip.hpp"
 
 namespace hal::cli {
@@ -25,14 +26,16 @@ struct Loaded {
     runtime::Motion motion;     // an ASF alone has a clip of no frames
 };
 
-// Returns nullopt after reporting on `reports` (rendered diagnostics and
-// "hal: error: ..." lines): diagnostics (status 1), or a usage or I/O problem
-// (status 2), stored in `status`. Reports nothing else, and touches no other
-// stream, so calls on different threads with different streams are safe.
-// With `json` (--format=json), each problem is also one JSON object appended
-// there (render_json, render_plain_error_json), and diagnostics go there only.
+// Returns nullopt after reporting to `problems` (cli/problems.hpp: rendered
+// diagnostics and "hal: error: ..." lines, and for --format=json the same as
+// JSON objects; a problem names the file it is in): diagnostics (status 1),
+// or a usage or I/O problem (status 2), stored in `status`. Reports nothing
+// else, and touches no other stream, so calls on different threads with
+// different Problems are safe.
+std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status, Problems& problems);
+// The same, reporting as text on `reports`.
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status,
-                                  std::ostream& reports = std::cerr, std::vector<std::string>* json = nullptr);
+                                  std::ostream& reports = std::cerr);
 
 // What is wrong with a --rate value ("--rate must be above 0 and at most
 // 1000000"), or an empty string when it is usable. load_motion checks the

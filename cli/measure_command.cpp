@@ -2,6 +2,8 @@
 // docs/measures.md), one subcommand each:
 //   hal measure cvi CAPTURE --joint J -o FIG   the CVI graph of one joint (Fig. 4)
 //   hal measure views CAPTURE [-o FIG]         external vs internal over joints (Fig. 5)
+// (and reproducibility, selectivity: cli/measure_tables_command.cpp; -o is
+// the figure in all four)
 // Both put a ring of virtual cameras around the box of every joint's
 // trajectory (measures/camera_ring.hpp) and measure with the library's
 // defaults. A figure is written whole or not at all; nothing is printed when
@@ -19,7 +21,8 @@
 #include "cli/figure_output.hpp"
 #include "cli/load_motion.hpp"
 #include "diagnostics/closest_name.hpp"
-#include "diagnostics/render.hpp"
+#include "cli/json_output.hpp"
+#include "cli/problems.hpp"
 #include "figures/cvi_graph.hpp"
 #include "figures/views_chart.hpp"
 #include "measures/view_invariance.hpp"
@@ -49,9 +52,6 @@ struct ViewsCommandOptions {
     LoadOptions load;
 };
 
-// A JSON number, null when not finite.
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
-
 std::string check_ring(const RingArguments& r) {
     if (r.cameras < 1 || r.cameras > 360) return "--cameras must be 1 to 360";
     if (!(std::isfinite(r.radius) && r.radius >= 0)) return "--radius must be 0 (automatic) or more";
@@ -60,11 +60,11 @@ std::string check_ring(const RingArguments& r) {
 }
 
 // A capture with motion, or nullopt after reporting (status set).
-std::optional<Loaded> load_capture(const std::string& input, const LoadOptions& load, int& status) {
-    std::optional<Loaded> loaded = load_motion(input, load, status);
+std::optional<Loaded> load_capture(const std::string& input, const LoadOptions& load, int& status, Problems& problems) {
+    std::optional<Loaded> loaded = load_motion(input, load, status, problems);
     if (!loaded) return std::nullopt;
     if (loaded->format == Format::asf || loaded->motion.clip.frames < 2) {
-        render_plain_error(std::cerr, fmt::format("'{}' has no motion to measure (at least 2 frames)", input));
+        problems.error(fmt::format("'{}' has no motion to measure (at least 2 frames)", input), input);
         status = loaded->format == Format::asf ? status_usage : status_diagnostics;
         return std::nullopt;
     }
@@ -124,14 +124,16 @@ std::optional<std::vector<measures::ViewFunction>> view_functions(const runtime:
 
 std::string clip_name(const std::string& input) { return fs::path(input).stem().string(); }
 
-int run_cvi(const CviCommandOptions& o) {
+// Every problem goes to `problems`, naming the input (or the figure); with
+// --format=json the caller prints them as a file object.
+int run_cvi(const CviCommandOptions& o, Problems& problems) {
     if (std::string problem = check_ring(o.ring); !problem.empty()) {
-        render_plain_error(std::cerr, problem);
+        problems.error(problem, o.input);
         return status_usage;
     }
-    if (!check_figure_path(o.output)) return status_usage;
+    if (!check_figure_path(o.output, problems)) return status_usage;
     int status = status_ok;
-    std::optional<Loaded> loaded = load_capture(o.input, o.load, status);
+    std::optional<Loaded> loaded = load_capture(o.input, o.load, status, problems);
     if (!loaded) return status;
     const runtime::Motion& motion = loaded->motion;
     Scene scene = make_scene(motion, o.ring);
@@ -139,7 +141,7 @@ int run_cvi(const CviCommandOptions& o) {
     const bool internal = o.representation == "internal";
     auto views = view_functions(motion, scene, o.joint, internal, error);
     if (!views) {
-        render_plain_error(std::cerr, error);
+        problems.error(error, o.input);
         return status_usage;
     }
     const measures::StateSystem system = o.states == 2 ? measures::StateSystem::two : measures::StateSystem::four;
@@ -151,18 +153,24 @@ int run_cvi(const CviCommandOptions& o) {
     {
         plot::Canvas canvas(layout.width, layout.height);
         figures::draw_cvi_graph(canvas, graph, layout);
-        if (int written = write_figure(canvas, o.output); written != status_ok) return written;
+        if (int written = write_figure(canvas, o.output, problems); written != status_ok) return written;
     }
     if (o.format == "json") {
-        std::string per_view;
-        for (std::size_t v = 0; v < cvi.views; ++v) per_view += fmt::format("{}{}", v ? "," : "", cvi.compactness[v]);
-        std::cout << fmt::format(
-            "{{\"file\":{},\"frames\":{},\"rate\":{},\"joint\":{},\"representation\":\"{}\",\"states\":{},"
-            "\"cameras\":{},\"radius\":{},\"height\":{},\"mean_invariance\":{},\"mean_compactness\":{},"
-            "\"compactness\":[{}],\"figure\":{}}}\n",
-            json_quote(o.input), motion.clip.frames, motion.clip.rate(), json_quote(o.joint), o.representation,
-            o.states, cvi.views, scene.ring.radius, scene.ring.height, json_number(cvi.mean_invariance),
-            json_number(cvi.mean_compactness), per_view, json_quote(o.output));
+        Json compactness = Json::array();
+        for (std::size_t v = 0; v < cvi.views; ++v) compactness.push_back(cvi.compactness[v]);
+        print_json({{"file", o.input},
+                    {"frames", motion.clip.frames},
+                    {"rate", motion.clip.rate()},
+                    {"joint", o.joint},
+                    {"representation", o.representation},
+                    {"states", o.states},
+                    {"cameras", cvi.views},
+                    {"radius", scene.ring.radius},
+                    {"height", scene.ring.height},
+                    {"mean_invariance", cvi.mean_invariance},
+                    {"mean_compactness", cvi.mean_compactness},
+                    {"compactness", std::move(compactness)},
+                    {"figure", o.output}});
     } else {
         std::cout << fmt::format("file             {} ({} frames at {:.6g} fps)\n", o.input, motion.clip.frames,
                                  motion.clip.rate());
@@ -189,19 +197,20 @@ std::vector<std::string> split_joints(const std::string& list) {
     return joints;
 }
 
-int run_views(const ViewsCommandOptions& o) {
+// As run_cvi.
+int run_views(const ViewsCommandOptions& o, Problems& problems) {
     if (std::string problem = check_ring(o.ring); !problem.empty()) {
-        render_plain_error(std::cerr, problem);
+        problems.error(problem, o.input);
         return status_usage;
     }
     std::vector<std::string> joints = split_joints(o.joints);
     if (joints.empty() && !o.joints.empty()) {
-        render_plain_error(std::cerr, "--joints names no joint");
+        problems.error("--joints names no joint", o.input);
         return status_usage;
     }
-    if (!check_figure_path(o.output)) return status_usage;
+    if (!check_figure_path(o.output, problems)) return status_usage;
     int status = status_ok;
-    std::optional<Loaded> loaded = load_capture(o.input, o.load, status);
+    std::optional<Loaded> loaded = load_capture(o.input, o.load, status, problems);
     if (!loaded) return status;
     const runtime::Motion& motion = loaded->motion;
     if (joints.empty()) {  // the legs' hips, knees and ankles, found from the skeleton's shape
@@ -210,7 +219,7 @@ int run_views(const ViewsCommandOptions& o) {
                                                 &analyzer::LegJoints::ankle})
             for (const analyzer::LegJoints& leg : legs) joints.push_back(motion.skeleton.joints[leg.*which].name);
         if (joints.empty()) {
-            render_plain_error(std::cerr, fmt::format("'{}' has no legs to measure: name joints with --joints", o.input));
+            problems.error(fmt::format("'{}' has no legs to measure: name joints with --joints", o.input), o.input);
             return status_usage;
         }
     }
@@ -223,7 +232,7 @@ int run_views(const ViewsCommandOptions& o) {
             std::string error;
             auto views = view_functions(motion, scene, joint, internal == 1, error);
             if (!views) {
-                render_plain_error(std::cerr, error);
+                problems.error(error, o.input);
                 return status_usage;
             }
             std::vector<measures::ViewSegmentation> segmented = measures::segment_views(*views, rate);
@@ -241,27 +250,29 @@ int run_views(const ViewsCommandOptions& o) {
         figures::draw_views_chart(canvas, rows,
                                   fmt::format("{}: external vs internal representation, {} cameras",
                                               clip_name(o.input), scene.ring.cameras.size()));
-        if (int written = write_figure(canvas, o.output); written != status_ok) return written;
+        if (int written = write_figure(canvas, o.output, problems); written != status_ok) return written;
     }
     const char* names[] = {"external", "internal"};
     if (o.format == "json") {
-        std::string out = fmt::format("{{\"file\":{},\"frames\":{},\"rate\":{},\"cameras\":{},\"radius\":{},"
-                                      "\"height\":{},\"joints\":[",
-                                      json_quote(o.input), motion.clip.frames, rate, scene.ring.cameras.size(),
-                                      scene.ring.radius, scene.ring.height);
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const figures::ViewsRow& r = rows[i];
-            out += fmt::format("{}{{\"joint\":{}", i ? "," : "", json_quote(r.joint));
+        Json report = {{"file", o.input},
+                       {"frames", motion.clip.frames},
+                       {"rate", rate},
+                       {"cameras", scene.ring.cameras.size()},
+                       {"radius", scene.ring.radius},
+                       {"height", scene.ring.height}};
+        Json rows_json = Json::array();
+        for (const figures::ViewsRow& r : rows) {
+            Json row = {{"joint", r.joint}};
             for (int k = 0; k < 2; ++k)
-                out += fmt::format(",\"{}\":{{\"invariance2\":{},\"compactness2\":{},\"invariance4\":{},"
-                                   "\"compactness4\":{}}}",
-                                   names[k], json_number(r.invariance2[k]), json_number(r.compactness2[k]),
-                                   json_number(r.invariance4[k]), json_number(r.compactness4[k]));
-            out += "}";
+                row[names[k]] = {{"invariance2", r.invariance2[k]},
+                                 {"compactness2", r.compactness2[k]},
+                                 {"invariance4", r.invariance4[k]},
+                                 {"compactness4", r.compactness4[k]}};
+            rows_json.push_back(std::move(row));
         }
-        out += "]";
-        if (!o.output.empty()) out += fmt::format(",\"figure\":{}", json_quote(o.output));
-        std::cout << out << "}\n";
+        report["joints"] = std::move(rows_json);
+        if (!o.output.empty()) report["figure"] = o.output;
+        print_json(report);
     } else {
         std::cout << fmt::format("file     {} ({} frames at {:.6g} fps); {} cameras, radius {:.4g}, height {:.4g}\n",
                                  o.input, motion.clip.frames, rate, scene.ring.cameras.size(), scene.ring.radius,
@@ -296,7 +307,9 @@ constexpr const char* exit_footer = "Exit status: 0 success, 1 the input has pro
 void add_measure_command(CLI::App& app, int& status) {
     CLI::App* measure = app.add_subcommand("measure", "Measure the paper's principles on a capture, with figures");
     measure->require_subcommand(1);
-    measure->footer(fmt::format("Run 'hal measure SUBCOMMAND --help' for its options (docs/measures.md).\n{}",
+    measure->footer(fmt::format("Run 'hal measure SUBCOMMAND --help' for its options (docs/measures.md).\n"
+                                "-o FIG is the figure in every subcommand (.svg or .png); the tables of reproducibility and\n"
+                                "selectivity go to standard output, or to --table FILE.\n{}",
                                 exit_footer));
 
     auto cvi = std::make_shared<CviCommandOptions>();
@@ -319,8 +332,10 @@ void add_measure_command(CLI::App& app, int& status) {
         exit_footer));
     // the figure is written: free cairo's and fontconfig's caches (plot/canvas.hpp)
     c->callback([cvi, &status] {
-        status = run_cvi(*cvi);
+        Problems problems(std::cerr, cvi->format == "json");
+        status = run_cvi(*cvi, problems);
         plot::release_caches();
+        if (problems.json() && status != status_ok) print_json(file_problems_json(cvi->input, problems.objects()));
     });
 
     auto views = std::make_shared<ViewsCommandOptions>();
@@ -340,8 +355,10 @@ void add_measure_command(CLI::App& app, int& status) {
         "view) in the 2-state and the 4-state system.\n{}",
         exit_footer));
     v->callback([views, &status] {
-        status = run_views(*views);
+        Problems problems(std::cerr, views->format == "json");
+        status = run_views(*views, problems);
         plot::release_caches();
+        if (problems.json() && status != status_ok) print_json(file_problems_json(views->input, problems.objects()));
     });
 
     add_measure_table_commands(*measure, status);

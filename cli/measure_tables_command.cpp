@@ -1,8 +1,10 @@
 // hal measure reproducibility FILES... and hal measure selectivity FILES...:
 // the paper's reproducibility (Fig. 8) and selectivity (Figs. 9-11) on a set
 // of performances (measures/reproducibility.hpp, measures/selectivity.hpp,
-// docs/reproducibility_selectivity.md), as markdown tables, and the
-// reproducibility as a bar chart.
+// docs/reproducibility_selectivity.md), as markdown tables (standard output
+// or --table FILE), and with -o FIG a figure: the reproducibility as a bar
+// chart, the descriptions as atom bars. -o is the figure in every measure
+// subcommand.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -28,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct TableCommandOptions {
     std::vector<std::string> inputs;
-    std::string list, output, figure, dofs = "all", cycle_dof = "lfemur.rx";
+    std::string list, table, figure, dofs = "all", cycle_dof = "lfemur.rx";  // figure: -o
     bool whole = false;
     std::size_t skip = 0;  // frames dropped at the start of every input
     LoadOptions load;
@@ -90,7 +92,8 @@ bool check_cycle(const TableCommandOptions& o) {
     return false;
 }
 
-int write_text(const std::string& output, const std::string& text) {
+// The table on standard output, or in --table's file.
+int write_table(const std::string& output, const std::string& text) {
     if (output.empty()) {
         std::cout << text;
         return status_ok;
@@ -122,8 +125,15 @@ int draw_reproducibility(const std::string& path, const measures::Reproducibilit
     return write_figure(canvas, path);
 }
 
+// --table is markdown: a figure's name there is -o's, given in the wrong place.
+bool check_table_path(const std::string& table) {
+    if (table.empty() || !plot::image_format_of(table)) return true;
+    render_plain_error(std::cerr, fmt::format("--table '{}' names a figure: the table is markdown text (-o is the figure)", table));
+    return false;
+}
+
 int run_reproducibility(const TableCommandOptions& o) {
-    if (!check_figure_path(o.figure)) return status_usage;
+    if (!check_figure_path(o.figure) || !check_table_path(o.table)) return status_usage;
     if (!check_cycle(o)) return status_usage;
     int status = status_ok;
     std::optional<Performances> p = load_all(o, status);
@@ -134,7 +144,7 @@ int run_reproducibility(const TableCommandOptions& o) {
     measures::ReproducibilityTable t = measures::measure_reproducibility(named, describe_options(o), problems);
     for (const std::string& problem : problems) render_plain_error(std::cerr, problem);
     if (!problems.empty()) return status_diagnostics;
-    if (int s = write_text(o.output, measures::format_markdown(t)); s != status_ok) return s;
+    if (int s = write_table(o.table, measures::format_markdown(t)); s != status_ok) return s;
     return o.figure.empty() ? status_ok : draw_reproducibility(o.figure, t);
 }
 
@@ -164,7 +174,7 @@ int draw_descriptions(const std::string& path, const std::vector<measures::Perfo
 }
 
 int run_selectivity(const TableCommandOptions& o) {
-    if (!check_figure_path(o.figure)) return status_usage;
+    if (!check_figure_path(o.figure) || !check_table_path(o.table)) return status_usage;
     if (!check_cycle(o)) return status_usage;
     int status = status_ok;
     std::optional<Performances> p = load_all(o, status);
@@ -183,11 +193,11 @@ int run_selectivity(const TableCommandOptions& o) {
     if (!o.figure.empty())
         for (const measures::PerformanceDescription& d : described)
             if (d.rate != described.front().rate) {
-                render_plain_error(std::cerr, "--figure: the performances have different frame rates");
+                render_plain_error(std::cerr, "-o: the performances have different frame rates: one figure has one time axis");
                 return status_usage;
             }
     const std::vector<std::string> dofs = described.front().dofs;
-    if (int s = write_text(o.output, measures::format_markdown(measures::selectivity_table(described, dofs)));
+    if (int s = write_table(o.table, measures::format_markdown(measures::selectivity_table(described, dofs)));
         s != status_ok)
         return s;
     return o.figure.empty() ? status_ok : draw_descriptions(o.figure, described);
@@ -211,7 +221,7 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
     sub->add_option("--skip", o.skip,
                     "Drop the first N frames of every input (CMU's daz-friendly BVHs start with a T-pose frame)")
         ->type_name("N");
-    sub->add_option("-o,--output", o.output, "Write the table here (default: standard output)")->type_name("FILE");
+    sub->add_option("--table", o.table, "Write the table here (default: standard output)")->type_name("FILE");
 }
 
 }  // namespace
@@ -222,7 +232,7 @@ void add_measure_table_commands(CLI::App& measure, int& status) {
     CLI::App* rep = measure.add_subcommand(
         "reproducibility", "How many performers share the most common description of each DOF (the paper's Fig. 8)");
     add_table_options(rep, *r);
-    rep->add_option("--figure", r->figure, "Also draw it: a .svg or .png file")->type_name("FIG");
+    rep->add_option("-o,--output", r->figure, "Also draw it as bars: a .svg or .png file")->type_name("FIG");
     rep->footer(fmt::format(
         "Each performance is analysed (hal analyze's defaults), one gait cycle found on --cycle-dof and every\n"
         "DOF's word cut to it (docs/reproducibility_selectivity.md); per DOF, the fraction of performers whose\n"
@@ -242,7 +252,7 @@ void add_measure_table_commands(CLI::App& measure, int& status) {
         "of the words and the median relative differences of aligned atoms' durations and displacements, in %\n"
         "(docs/reproducibility_selectivity.md).\n{}",
         exits));
-    sel->add_option("--figure", s->figure,
+    sel->add_option("-o,--output", s->figure,
                     "Also draw the descriptions as atom bars (the paper's Figs. 9-10): a .svg or .png file")
         ->type_name("FIG");
     sel->callback([s, &status] {

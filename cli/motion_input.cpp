@@ -27,26 +27,29 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-std::optional<MotionInput> load_script(const std::string& path, const MotionInputOptions& options, int& status) {
-    std::optional<SourceFile> source = read_source(path);
+std::optional<MotionInput> load_script(const std::string& path, const MotionInputOptions& options, int& status,
+                                       Problems& problems) {
+    std::string error;
+    std::optional<SourceFile> source = read_source(path, error);
     if (!source) {
+        problems.error(error, path);
         status = status_usage;
         return std::nullopt;
     }
     FrontEnd front = run_front_end(std::move(*source), true, false);
     std::optional<std::filesystem::path> skeleton_path = declared_skeleton(front.ast(), front.file());
     if (front.script() && !skeleton_path) {
-        render_plain_error(std::cerr, fmt::format("'{}' declares no skeleton: a script moves one (a 'skeleton' line)", path));
+        problems.error(fmt::format("'{}' declares no skeleton: a script moves one (a 'skeleton' line)", path), path);
         status = status_diagnostics;
         return std::nullopt;
     }
-    std::optional<checked::Script> script = compilable_script(front, path, options.action, status);
+    std::optional<checked::Script> script = compilable_script(front, path, options.action, status, problems);
     if (!script) return std::nullopt;
-    if (!within_frame_limit(*script, path, options.compile, compiler::default_max_frames)) {
+    if (!within_frame_limit(*script, path, options.compile, compiler::default_max_frames, "", problems)) {
         status = status_usage;
         return std::nullopt;
     }
-    std::optional<Loaded> skeleton = load_motion(skeleton_path->string(), {}, status);
+    std::optional<Loaded> skeleton = load_motion(skeleton_path->string(), {}, status, problems);
     if (!skeleton) return std::nullopt;
     MotionInput input;
     input.path = path;
@@ -59,22 +62,29 @@ std::optional<MotionInput> load_script(const std::string& path, const MotionInpu
 }  // namespace
 
 std::optional<MotionInput> load_motion_input(const std::string& path, const MotionInputOptions& options, int& status) {
-    if (lower_extension(path) == ".hal") return load_script(path, options, status);
+    Problems problems;
+    return load_motion_input(path, options, status, problems);
+}
+
+std::optional<MotionInput> load_motion_input(const std::string& path, const MotionInputOptions& options, int& status,
+                                             Problems& problems) {
+    if (lower_extension(path) == ".hal") return load_script(path, options, status, problems);
     std::optional<Format> format = format_of(path);
     if (format != Format::bvh && format != Format::amc) {
-        render_plain_error(std::cerr, fmt::format("'{}': a motion is a .hal script, a .bvh or an .amc file", path));
+        problems.error(fmt::format("'{}': a motion is a .hal script, a .bvh or an .amc file", path), path);
         status = status_usage;
         return std::nullopt;
     }
-    std::optional<Loaded> loaded = load_motion(path, options.load, status);
+    std::optional<Loaded> loaded = load_motion(path, options.load, status, problems);
     if (!loaded) return std::nullopt;
     MotionInput input;
     input.path = path;
     input.motion = std::move(loaded->motion);
     if (options.analyse) {
         if (input.motion.clip.frames < 2) {
-            render_plain_error(std::cerr, fmt::format("'{}' has {} frame{}: an analysis needs at least 2", path,
-                                                      input.motion.clip.frames, input.motion.clip.frames == 1 ? "" : "s"));
+            problems.error(fmt::format("'{}' has {} frame{}: an analysis needs at least 2", path,
+                                       input.motion.clip.frames, input.motion.clip.frames == 1 ? "" : "s"),
+                           path);
             status = status_diagnostics;
             return std::nullopt;
         }

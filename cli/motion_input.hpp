@@ -36,5 +36,8 @@ analyzer::AnalyzeOptions analyze_defaults();
 // hal compile or hal info would) and returns nullopt with `status` 1
 // (problems in the input) or 2 (usage or I/O).
 std::optional<MotionInput> load_motion_input(const std::string& path, const MotionInputOptions& options, int& status);
+// The same, reporting to `problems` (cli/problems.hpp; a problem names the file it is in).
+std::optional<MotionInput> load_motion_input(const std::string& path, const MotionInputOptions& options, int& status,
+                                             Problems& problems);
 
 }  // namespace hal::cli

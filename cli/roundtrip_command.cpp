@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,7 +17,7 @@
 #include "cli/load_motion.hpp"
 #include "cli/write_motion.hpp"
 #include "compiler/roundtrip.hpp"
-#include "diagnostics/render.hpp"
+#include "cli/json_output.hpp"
 
 namespace hal::cli {
 namespace {
@@ -49,15 +48,24 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
     print_error_text(std::cout, e, &r.atoms);
 }
 
-void print_json(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
-                std::uintmax_t file_bytes) {
-    std::cout << fmt::format(
-        "{{\"file\":{},\"frames\":{},\"rate\":{},\"method\":\"{}\",\"ends\":\"{}\",\"cutoff\":{},\"min_swing\":{},"
-        "\"min_speed_swing\":{},\"hold_speed\":{},\"script_bytes\":{},\"file_bytes\":{},\"atoms\":{},\"atoms_per_dof_second\":{},"
-        "{}}}\n",
-        json_quote(o.input), capture.clip.frames, capture.clip.rate(), o.method, o.ends, o.analysis.lowpass.cutoff_hz,
-        o.analysis.segments.min_swing, o.analysis.segments.min_speed_swing, o.analysis.holds.speed, r.script.size(), file_bytes, r.total_atoms,
-        r.atoms_per_dof_second(), error_json_members(r.error, &r.atoms));
+void print_json_report(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
+                std::uintmax_t file_bytes, const Problems& problems) {
+    Json report = {{"file", o.input},
+                   {"frames", capture.clip.frames},
+                   {"rate", capture.clip.rate()},
+                   {"method", o.method},
+                   {"ends", o.ends},
+                   {"cutoff", o.analysis.lowpass.cutoff_hz},
+                   {"min_swing", o.analysis.segments.min_swing},
+                   {"min_speed_swing", o.analysis.segments.min_speed_swing},
+                   {"hold_speed", o.analysis.holds.speed},
+                   {"script_bytes", r.script.size()},
+                   {"file_bytes", file_bytes},
+                   {"atoms", r.total_atoms},
+                   {"atoms_per_dof_second", r.atoms_per_dof_second()}};
+    add_error_json(report, r.error, &r.atoms);
+    if (problems.count()) add_problems(report, problems.objects());  // -o could not be written
+    print_json(report);
 }
 
 // The analysis options' values, checked as hal analyze checks them; an empty
@@ -71,17 +79,11 @@ std::string check_analysis(const analyzer::AnalyzeOptions& a) {
     return {};
 }
 
-// With --format=json, the problems are also JSON objects in `problems`
-// (printed by the caller as check --format=json prints a file).
-int run_roundtrip(RoundtripOptions& o, std::vector<std::string>& problems) {
-    const bool json = o.format == "json";
-    auto fail = [&](const std::string& message) {
-        render_plain_error(std::cerr, message);
-        if (!json) return;
-        std::ostringstream object;
-        render_plain_error_json(object, o.input, message);
-        problems.push_back(object.str());
-    };
+// Every problem goes to `problems`, naming the input (with --format=json,
+// the caller prints them as check --format=json prints a file, unless the
+// report was printed: `printed`, with them in it).
+int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
+    auto fail = [&](const std::string& message) { problems.error(message, o.input); };
     if (std::string problem = check_analysis(o.analysis); !problem.empty()) {
         fail(problem);
         return status_usage;
@@ -98,7 +100,7 @@ int run_roundtrip(RoundtripOptions& o, std::vector<std::string>& problems) {
         return status_usage;
     }
     int status;
-    std::optional<Loaded> loaded = load_motion(o.input, o.load, status, std::cerr, json ? &problems : nullptr);
+    std::optional<Loaded> loaded = load_motion(o.input, o.load, status, problems);
     if (!loaded) return status;
     const runtime::Motion& capture = loaded->motion;
     if (loaded->format == Format::asf || capture.clip.frames < 2) {
@@ -130,10 +132,12 @@ int run_roundtrip(RoundtripOptions& o, std::vector<std::string>& problems) {
     std::error_code ec;
     std::uintmax_t bytes = fs::file_size(o.input, ec);
     if (ec) bytes = 0;
-    if (o.format == "json") print_json(o, capture, r, bytes);
+    const int written =
+        o.output.empty() ? status_ok : write_motion(o.output, Format::bvh, r.compiled, o.output, {}, problems);
+    if (o.format == "json") print_json_report(o, capture, r, bytes, problems);
     else print_text(o, capture, r, bytes);
-    if (!o.output.empty()) return write_motion(o.output, Format::bvh, r.compiled, o.output);
-    return status_ok;
+    printed = true;
+    return written;
 }
 
 }  // namespace
@@ -174,14 +178,11 @@ void add_roundtrip_command(CLI::App& app, int& status) {
                 analyzer::default_hold_speed));
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
-        std::vector<std::string> problems;
-        status = run_roundtrip(*options, problems);
-        if (!problems.empty()) {  // --format=json: the JSON carries every error, as check's does
-            std::cout << fmt::format("{{\"file\":{},\"errors\":{},\"diagnostics\":[", json_quote(options->input),
-                                     problems.size());
-            for (std::size_t i = 0; i < problems.size(); ++i) std::cout << (i ? "," : "") << problems[i];
-            std::cout << "]}\n";
-        }
+        Problems problems(std::cerr, options->format == "json");
+        bool printed = false;
+        status = run_roundtrip(*options, problems, printed);
+        // --format=json: the JSON carries every error, as check's does
+        if (problems.json() && problems.count() && !printed) print_json(file_problems_json(options->input, problems.objects()));
     });
 }
 

@@ -107,14 +107,20 @@ void check_compilable(FrontEnd& front, const std::string& name) {
 
 std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path, const std::string& action,
                                                  int& status) {
+    Problems problems;
+    return compilable_script(front, script_path, action, status, problems);
+}
+
+std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path, const std::string& action,
+                                                 int& status, Problems& problems) {
     status = status_diagnostics;
     const checked::Script* script = front.script();
     if (!script) {
-        report_diagnostics(front);
+        report_diagnostics(front, problems);
         return std::nullopt;
     }
     if (script->actions.empty()) {
-        render_plain_error(std::cerr, fmt::format("'{}' has no action", script_path));
+        problems.error(fmt::format("'{}' has no action", script_path), script_path);
         return std::nullopt;
     }
     const checked::Action* chosen = &script->actions.front();
@@ -126,7 +132,7 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
             names += (names.empty() ? "" : ", ") + a.name;
         }
         if (!chosen) {
-            render_plain_error(std::cerr, fmt::format("'{}' has no action '{}' (it has {})", script_path, action, names));
+            problems.error(fmt::format("'{}' has no action '{}' (it has {})", script_path, action, names), script_path);
             status = status_usage;
             return std::nullopt;
         }
@@ -134,7 +140,7 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
     if (chosen->is_flat()) check_compilable(front, chosen->name);
     std::optional<checked::Script> flat = flat_script(front, chosen->name);
     if (!flat) {
-        report_diagnostics(front);
+        report_diagnostics(front, problems);
         return std::nullopt;
     }
     return flat;
@@ -142,18 +148,32 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
 
 bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
                         const compiler::CompileOptions& options, double max_frames, std::string_view hint) {
+    Problems problems;
+    return within_frame_limit(flat, script_path, options, max_frames, hint, problems);
+}
+
+bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
+                        const compiler::CompileOptions& options, double max_frames, std::string_view hint,
+                        Problems& problems) {
     const double frames = compiler::output_frames(flat, flat.actions.front(), options);
     if (frames <= max_frames) return true;
-    render_plain_error(std::cerr, fmt::format("'{}': action '{}' would compile to {:.0f} frames at {} fps: more than {:.0f}{}",
-                                              script_path, flat.actions.front().name, frames,
-                                              options.rate > 0 ? options.rate : flat.rate, max_frames, hint));
+    problems.error(fmt::format("'{}': action '{}' would compile to {:.0f} frames at {} fps: more than {:.0f}{}",
+                               script_path, flat.actions.front().name, frames,
+                               options.rate > 0 ? options.rate : flat.rate, max_frames, hint),
+                   script_path);
     return false;
 }
 
 int report_diagnostics(const FrontEnd& front) {
+    Problems problems;
+    return report_diagnostics(front, problems);
+}
+
+int report_diagnostics(const FrontEnd& front, Problems& problems) {
     std::vector<Diagnostic> sorted = capped(front.diagnostics.sorted());
-    for (const Diagnostic& d : sorted) render_text(std::cerr, front.file(), d);
-    std::cerr << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
+    problems.diagnostics(front.file(), sorted);
+    if (!problems.json())
+        problems.text() << fmt::format("hal: {} error{}\n", sorted.size(), sorted.size() == 1 ? "" : "s");
     return status_diagnostics;
 }
 

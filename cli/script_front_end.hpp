@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "cli/problems.hpp"
 #include "compiler/compile.hpp"
 #include "compose/expand.hpp"
 #include "compose/program.hpp"
@@ -53,6 +54,9 @@ std::optional<checked::Script> flat_script(FrontEnd& front, std::string_view act
 // On failure reports and sets `status`.
 std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path,
                                                  const std::string& action, int& status);
+// The same, reporting to `problems` (a problem names the script).
+std::optional<checked::Script> compilable_script(FrontEnd& front, const std::string& script_path,
+                                                 const std::string& action, int& status, Problems& problems);
 
 // Whether the flat script's action (its first) compiles to at most
 // `max_frames` frames with `options` (compiler::output_frames). If not, says
@@ -61,10 +65,16 @@ std::optional<checked::Script> compilable_script(FrontEnd& front, const std::str
 // false: the caller exits with status 2.
 bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
                         const compiler::CompileOptions& options, double max_frames, std::string_view hint = "");
+// The same, reporting to `problems`.
+bool within_frame_limit(const checked::Script& flat, const std::string& script_path,
+                        const compiler::CompileOptions& options, double max_frames, std::string_view hint,
+                        Problems& problems);
 
 // Prints the diagnostics (sorted, on standard error) and "hal: N errors";
 // returns status_diagnostics.
 int report_diagnostics(const FrontEnd& front);
+// The same to `problems`: as text with the count line, or as JSON objects.
+int report_diagnostics(const FrontEnd& front, Problems& problems);
 
 // The skeleton a script declares, as a path to open (relative to the
 // script's folder), when it declares one.

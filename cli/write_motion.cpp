@@ -2,11 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <iostream>
-
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
-#include "diagnostics/render.hpp"
 #include "runtime/acclaim.hpp"
 #include "runtime/bvh.hpp"
 
@@ -14,6 +11,12 @@ namespace hal::cli {
 
 int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
                  const std::string& asf) {
+    Problems problems;
+    return write_motion(path, format, motion, source, asf, problems);
+}
+
+int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
+                 const std::string& asf, Problems& problems) {
     std::string text;
     if (format == Format::amc) {
         text = runtime::write_amc(motion.skeleton, motion.clip,
@@ -22,14 +25,14 @@ int write_motion(const std::string& path, Format format, const runtime::Motion& 
         std::string problem;
         std::optional<runtime::Motion> profile = runtime::to_bvh_profile(motion, problem);
         if (!profile) {
-            render_plain_error(std::cerr, fmt::format("cannot write '{}' as BVH: {}", source, problem));
+            problems.error(fmt::format("cannot write '{}' as BVH: {}", source, problem), path);
             return status_diagnostics;
         }
         text = runtime::write_bvh(*profile);
     }
     std::string error;
     if (!write_file_atomically(path, text, error)) {
-        render_plain_error(std::cerr, error);
+        problems.error(error, path);
         return status_usage;
     }
     return status_ok;

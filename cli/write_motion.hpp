@@ -16,5 +16,8 @@ namespace hal::cli {
 // is given. Returns the exit status.
 int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
                  const std::string& asf = {});
+// The same, reporting to `problems` (naming `path`).
+int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
+                 const std::string& asf, Problems& problems);
 
 }  // namespace hal::cli

@@ -20,6 +20,11 @@ namespace hal {
 // own "file" when it is in another file than the diagnostic.
 nlohmann::ordered_json diagnostic_json(const SourceFile& file, const Diagnostic& d);
 
+// A problem without a source position (a file that cannot be read, a bad
+// option) in the place of a diagnostic: {"file","severity":"error","message"},
+// without "file" when `file` is empty (the problem is about no single file).
+nlohmann::ordered_json plain_error_json(const std::string& file, const std::string& message);
+
 std::string dump_json(const nlohmann::ordered_json& value);
 
 }  // namespace hal

@@ -123,8 +123,12 @@ void render_plain_error(std::ostream& out, const std::string& message) {
     out << "hal: error: " << message << '\n';
 }
 
-void render_plain_error_json(std::ostream& out, const std::string& file, const std::string& message) {
-    out << "{\"file\":" << json_quote(file) << ",\"severity\":\"error\",\"message\":" << json_quote(message) << '}';
+nlohmann::ordered_json plain_error_json(const std::string& file, const std::string& message) {
+    nlohmann::ordered_json object = nlohmann::ordered_json::object();
+    if (!file.empty()) object["file"] = file;
+    object["severity"] = "error";
+    object["message"] = message;
+    return object;
 }
 
 }  // namespace hal

@@ -28,11 +28,11 @@ void render_json(std::ostream& out, const SourceFile& file, const Diagnostic& d)
 // "hal: error: message" on one line.
 void render_plain_error(std::ostream& out, const std::string& message);
 
-// The same problem as a JSON object, in the place of a diagnostic (what
-// --format=json prints for it): {"file":..,"severity":"error","message":..}.
-void render_plain_error_json(std::ostream& out, const std::string& file, const std::string& message);
+// The same problem as JSON is plain_error_json (diagnostics/json.hpp).
 
-// JSON string literal with the required escapes.
+// JSON string literal with the required escapes, bytes of 0x20 and above as
+// they are: for hal view's page (viewer/page.cpp, script_safe_json_string);
+// the commands' JSON is written with nlohmann-json (diagnostics/json.hpp).
 std::string json_quote(std::string_view text);
 
 }  // namespace hal

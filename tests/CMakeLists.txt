@@ -12,6 +12,7 @@ add_executable(hal_unit_tests
   unit/bvh_test.cpp
   unit/camera_ring_test.cpp
   unit/checker_test.cpp
+  unit/json_output_test.cpp
   unit/codec_corpus_test.cpp
   unit/codec_fuzz_test.cpp
   unit/codec_test.cpp

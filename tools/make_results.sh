@@ -22,23 +22,23 @@ echo "compactness and view-invariance (Figs. 4-5)" >&2
 
 echo "reproducibility (Fig. 8)" >&2
 "$hal" measure reproducibility --list tools/clips/walks.txt --dof "$flexions" \
-    --figure "$figures/reproducibility_20_walks.svg" -o "$out/reproducibility_20_walks.md"
+    -o "$figures/reproducibility_20_walks.svg" --table "$out/reproducibility_20_walks.md"
 # the OpenSim gait file's clinical DOFs against the walks' words (a .mot table, read by measures/opensim_mot.hpp)
 "$build/tests/hal_unit_tests" --gtest_filter=ReproducibilityCorpus.OpenSimClinicalDofs --gtest_brief=1 \
     | grep -v -e '^Running main' -e '^\[' > "$out/reproducibility_opensim.txt"
 
 echo "selectivity (Figs. 9-11)" >&2
 "$hal" measure selectivity "$cmu/16/16_33.amc" "$cmu/16/16_15.amc" --dof lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx \
-    --figure "$figures/selectivity_16_walks.svg" -o "$out/selectivity_16_walks.md"
+    -o "$figures/selectivity_16_walks.svg" --table "$out/selectivity_16_walks.md"
 "$hal" measure selectivity "$cmu/16/16_01.amc" "$cmu/16/16_03.amc" --whole --dof lfemur.rx,rfemur.rx,ltibia.rx,rtibia.rx \
-    --figure "$figures/selectivity_16_jumps.svg" -o "$out/selectivity_16_jumps.md"
+    -o "$figures/selectivity_16_jumps.svg" --table "$out/selectivity_16_jumps.md"
 # subject 16's five actions (walks and run: one cycle; jumps: the whole clip), by word
 "$build/tests/hal_unit_tests" --gtest_filter=SelectivityCorpus.Subject16ActionsByWord --gtest_brief=1 \
     | grep -v -e '^Running main' -e '^\[' > "$out/selectivity_16_actions.txt"
 bvh08="$mocap/cmu-bvh/daz-friendly/08"
 "$hal" measure selectivity "$bvh08/08_04.bvh" "$bvh08/08_01.bvh" "$bvh08/08_05.bvh" "$bvh08/08_07.bvh" --skip 1 \
     --cycle-dof lThigh.Xrotation --dof lThigh.Xrotation,rThigh.Xrotation,lShin.Xrotation,rShin.Xrotation \
-    --figure "$figures/selectivity_08_manners.svg" -o "$out/selectivity_08_manners.md"
+    -o "$figures/selectivity_08_manners.svg" --table "$out/selectivity_08_manners.md"
 
 echo "reconstructivity (Table 2's errors)" >&2
 "$build/tools/hal_compiler_table" > "$out/compiler_table.md"

@@ -293,7 +293,9 @@ hal_cli_test(diff_dof ARGS diff ${swing_bvh} ${diff}/shifted.bvh --dof LeftKnee 
   STDOUT "\ncompared   120 frames at 120 fps, 3 DOFs\nangles     mean 0\\.000 deg, max 0\\.000 deg\npositions  mean 0, p99 0, max 0 units .*\ntrack +mean +max +unit\nLeftKnee\\.Zrotation")
 hal_cli_test(diff_skeletons_differ ARGS diff ${swing_bvh} ${diff_captures}/sway.bvh STATUS 1 STDOUT "^$"
   STDERR "^hal: error: the skeletons differ: joint 'LeftKnee' of '[^']*swing\\.bvh' is not in '[^']*sway\\.bvh'\n$")
-hal_cli_test(diff_skeletons_differ_other_way ARGS diff ${diff_captures}/sway.bvh ${swing_bvh} --format json STATUS 1 STDOUT "^$"
+# --format=json carries it (issue 16, 13): a problem of the pair names no file
+hal_cli_test(diff_skeletons_differ_other_way ARGS diff ${diff_captures}/sway.bvh ${swing_bvh} --format json STATUS 1
+  STDOUT "^\\{\"a\":\"[^\"]*sway\\.bvh\",\"b\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"severity\":\"error\",\"message\":\"the skeletons differ: joint 'Spine' of '[^']*sway\\.bvh' is not in '[^']*swing\\.bvh'\"\\}\\]\\}\n$"
   STDERR "^hal: error: the skeletons differ: joint 'Spine' of '[^']*sway\\.bvh' is not in '[^']*swing\\.bvh'\n$")
 hal_cli_test(diff_fail_above ARGS diff ${swing_bvh} ${diff}/shifted.bvh --fail-above 0.5 STATUS 1
   STDOUT "\nHips\\.Yrotation        1\\.0000    1\\.0000  deg\n"
@@ -501,6 +503,15 @@ if(EXISTS ${HAL_MOCAP_DIR}/MANIFEST.tsv)
     OUTPUT 16_01.hal SKELETON ${HAL_MOCAP_DIR}/cmu-amc/16/16.asf)
   hal_analyze_steps(analyze_corpus_jobs_same_bytes MODE jobs
     INPUTS ${HAL_MOCAP_DIR}/cmu-amc/16 ${HAL_MOCAP_DIR}/cmu-bvh/daz-friendly/02/02_03.bvh)
+  # issue 16, 11: views' default joints are found from the skeleton's shape (the daz BVH's names, not
+  # CMU's lfemur...), and a joint written in the wrong case gets its right name
+  set(bvh_08_01 ${HAL_MOCAP_DIR}/cmu-bvh/daz-friendly/08/08_01.bvh)
+  hal_cli_test(measure_views_corpus_bvh_legs ARGS measure views ${bvh_08_01} STATUS 0 STDERR "^$"
+    STDOUT "\njoint +representation [^\n]*\nrThigh +external [^\n]*\nrThigh +internal [^\n]*\nlThigh +external [^\n]*\nlThigh +internal [^\n]*\nrShin +external [^\n]*\nrShin +internal [^\n]*\nlShin +external [^\n]*\nlShin +internal [^\n]*\nrFoot +external [^\n]*\nrFoot +internal [^\n]*\nlFoot +external [^\n]*\nlFoot +internal [^\n]*\n$")
+  hal_cli_test(measure_cvi_corpus_joint_guess ARGS measure cvi ${bvh_08_01} --joint lshin -o shin.svg STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: unknown joint 'lshin' \\(did you mean 'lShin'\\?\\)\n$" ABSENT shin.svg)
+  hal_cli_test(measure_views_corpus_joint_guess ARGS measure views ${bvh_08_01} --joints lShin,rshin STATUS 2 STDOUT "^$"
+    STDERR "^hal: error: unknown joint 'rshin' \\(did you mean 'rShin'\\?\\)\n$")
   hal_cli_test(info_corpus_amc ARGS info ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc STATUS 0
     STDOUT "joints    31\nchannels  62\nframes    322\nrate      120 fps \\(AMC stores no rate: 120 assumed, --rate sets it\\)")
 else()
@@ -618,18 +629,29 @@ hal_cli_test(measure_views_no_legs ARGS measure views ${swing} STATUS 2 STDOUT "
 # hal measure reproducibility / selectivity: one performance twice shares every word
 # (reproducibility exactly 1) and differs by nothing (0%)
 hal_cli_test(measure_reproducibility_help ARGS measure reproducibility --help STATUS 0
-  STDOUT "--dof.*--cycle-dof.*--whole.*--figure.*Exit status")
+  STDOUT "--dof.*--cycle-dof.*--whole.*--table FILE.*-o,--output FIG.*Exit status")
 hal_cli_test(measure_reproducibility_identical ARGS measure reproducibility ${captures}/swing.bvh ${captures}/swing.bvh
-  --whole --figure rep.svg STATUS 0 EXISTS rep.svg
+  --whole -o rep.svg STATUS 0 EXISTS rep.svg
   STDOUT "^2 performers: swing, swing\n.*\n\\| LeftKnee\\.Xrotation \\| GRYBGRYB \\| 2 of 2 \\| 1\\.000 \\| BGRYBGRY \\(2 of 2\\) \\| 1\\.000 \\|  \\|\n")
 hal_cli_test(measure_reproducibility_no_cycle_dof ARGS measure reproducibility ${captures}/swing.bvh STATUS 1
   STDERR "^hal: error: swing: unknown joint 'lfemur'\n$")
 hal_cli_test(measure_reproducibility_nothing ARGS measure reproducibility STATUS 2
   STDERR "^hal: error: no performance to compare: give captures or --list\n$")
-hal_cli_test(measure_reproducibility_bad_figure ARGS measure reproducibility ${captures}/swing.bvh --whole --figure rep.jpg
+hal_cli_test(measure_reproducibility_bad_figure ARGS measure reproducibility ${captures}/swing.bvh --whole -o rep.jpg
   STATUS 2 STDERR "'rep\\.jpg': a figure is written as \\.svg or \\.png" ABSENT rep.jpg)
 hal_cli_test(measure_selectivity_identical ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
-  -o sel.md STATUS 0 STDOUT "^$" EXISTS sel.md)
+  --table sel.md STATUS 0 STDOUT "^$" EXISTS sel.md)
+# -o is the figure in every measure subcommand, --table the table (issue 16, 11): each refuses the other's file
+hal_cli_test(measure_selectivity_table_is_not_o ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
+  -o sel.md STATUS 2 STDOUT "^$" STDERR "^hal: error: 'sel\\.md': a figure is written as \\.svg or \\.png\n$" ABSENT sel.md)
+hal_cli_test(measure_reproducibility_figure_is_not_table ARGS measure reproducibility ${captures}/swing.bvh --whole
+  --table rep.svg STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: --table 'rep\\.svg' names a figure: the table is markdown text \\(-o is the figure\\)\n$" ABSENT rep.svg)
+hal_cli_test(measure_help_o_rule ARGS measure --help STATUS 0
+  STDOUT "-o FIG is the figure in every subcommand \\(\\.svg or \\.png\\); the tables of reproducibility and\nselectivity go to standard output, or to --table FILE\\.")
+foreach(sub cvi views reproducibility selectivity)
+  hal_cli_test(measure_${sub}_help_o_is_figure ARGS measure ${sub} --help STATUS 0 STDOUT "\n  -o,--output FIG ")
+endforeach()
 hal_cli_test(measure_selectivity_stdout ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole STATUS 0
   STDOUT "\\| swing / swing \\| 9 of 9 \\| 0 0 0 0 0 0 0 0 0 \\| 17 \\| 0 \\| 0\\.0% \\| 0\\.0% \\|")
 hal_cli_test(measure_selectivity_bad_cycle ARGS measure selectivity ${captures}/swing.bvh --whole --shortest-cycle 3
@@ -643,9 +665,10 @@ hal_cli_test(compress_bench_bad_plot_format ARGS compress-bench ${CMAKE_CURRENT_
 hal_cli_test(measure_selectivity_skip_all ARGS measure selectivity ${captures}/swing.bvh --whole --skip 200 STATUS 1
   STDERR "^hal: error: '[^']*swing\\.bvh' has no motion to measure \\(at least 2 frames after --skip 200\\)\n$")
 hal_cli_test(measure_selectivity_figure ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
-  --dof Hips.Xrotation --figure atoms.png -o sel.md STATUS 0 EXISTS atoms.png sel.md)
+  --dof Hips.Xrotation -o atoms.png --table sel.md STATUS 0 EXISTS atoms.png sel.md)
 hal_cli_test(measure_selectivity_figure_rates ARGS measure selectivity ${captures}/swing.bvh ${captures}/sway.bvh --whole
-  --dof Hips.Xrotation --figure atoms.png STATUS 2 STDOUT "^$" STDERR "^hal: error: --figure: the performances have different frame rates\n$"
+  --dof Hips.Xrotation -o atoms.png STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: -o: the performances have different frame rates: one figure has one time axis\n$"
   ABSENT atoms.png)
 
 # hal expand: the flat script of a composed one; a composed script is not encoded
@@ -798,3 +821,78 @@ hal_cli_test(lsp_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*lsp")
 hal_cli_test(lsp_shutdown_exit ARGS lsp STATUS 0 INPUT ${src}/tests/lsp/shutdown_exit.jsonrpc
   STDOUT "\"capabilities\".*Content-Length: 38.*{\"id\":2,\"jsonrpc\":\"2\\.0\",\"result\":null}$")
 hal_cli_test(lsp_exit_without_shutdown ARGS lsp STATUS 1 INPUT ${src}/tests/lsp/exit_without_shutdown.jsonrpc)
+
+# --format=json carries every error, I/O errors too (issue 16, 13): a command on one input prints
+# {"file","errors","diagnostics"} as check does for a file; diff {"a","b","errors","diagnostics"};
+# compress-bench its report, with "errors" and "diagnostics" after the clips; a problem of no single
+# file has no "file". The error is on standard error too, and the exit status is the text output's.
+set(json_missing "\\{\"file\":\"missing\\.bvh\",\"severity\":\"error\",\"message\":\"cannot read 'missing\\.bvh': No such file or directory\"\\}")
+set(json_readme "\\{\"file\":\"[^\"]*README\\.md\",\"severity\":\"error\",\"message\":\"'[^']*README\\.md': unknown format \\(expected \\.bvh, \\.asf or \\.amc\\)\"\\}")
+set(json_asf_is_bvh "\\{\"file\":\"[^\"]*swing\\.bvh\",\"severity\":\"error\",\"message\":\"'[^']*swing\\.bvh' is a BVH capture, not an ASF skeleton\"\\}")
+set(step_amc ${src}/tests/cli/captures/amc/step.amc)
+set(swing_capture ${src}/tests/cli/captures/swing.bvh)
+hal_cli_test(info_json_unknown_format ARGS info --format json ${src}/README.md STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*README\\.md\",\"errors\":1,\"diagnostics\":\\[${json_readme}\\]\\}\n$"
+  STDERR "^hal: error: '[^']*README\\.md': unknown format")
+hal_cli_test(info_json_asf_is_bvh ARGS info --format json ${step_amc} --asf ${swing_capture} STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*step\\.amc\",\"errors\":1,\"diagnostics\":\\[${json_asf_is_bvh}\\]\\}\n$")
+hal_cli_test(roundtrip_json_missing ARGS roundtrip --format json missing.bvh STATUS 2
+  STDOUT "^\\{\"file\":\"missing\\.bvh\",\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+hal_cli_test(roundtrip_json_unknown_format ARGS roundtrip --format json ${src}/README.md STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*README\\.md\",\"errors\":1,\"diagnostics\":\\[${json_readme}\\]\\}\n$")
+hal_cli_test(roundtrip_json_asf_is_bvh ARGS roundtrip --format json ${step_amc} --asf ${swing_capture} STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*step\\.amc\",\"errors\":1,\"diagnostics\":\\[${json_asf_is_bvh}\\]\\}\n$")
+# the report is printed, and -o could not be written: the report carries the error
+hal_cli_test(roundtrip_json_cannot_write ARGS roundtrip --format json ${swing_capture} -o nodir/back.bvh STATUS 2
+  STDOUT "^\\{\"file\":[^\n]*\"dofs\":\\[[^\n]*\\],\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"nodir/back\\.bvh\",\"severity\":\"error\",\"message\":\"cannot write 'nodir/back\\.bvh': No such file or directory\"\\}\\]\\}\n$"
+  ABSENT nodir)
+hal_cli_test(diff_json_missing ARGS diff --format json ${swing_capture} missing.bvh STATUS 2
+  STDOUT "^\\{\"a\":\"[^\"]*swing\\.bvh\",\"b\":\"missing\\.bvh\",\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+hal_cli_test(diff_json_unknown_format ARGS diff --format json ${src}/README.md ${swing_capture} STATUS 2
+  STDOUT "^\\{\"a\":\"[^\"]*README\\.md\",\"b\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*README\\.md\",\"severity\":\"error\",\"message\":\"'[^']*README\\.md': a motion is a \\.hal script, a \\.bvh or an \\.amc file\"\\}\\]\\}\n$")
+hal_cli_test(diff_json_asf_is_bvh ARGS diff --format json ${step_amc} ${step_amc} --asf ${swing_capture} STATUS 2
+  STDOUT "^\\{\"a\":\"[^\"]*step\\.amc\",\"b\":\"[^\"]*step\\.amc\",\"errors\":1,\"diagnostics\":\\[${json_asf_is_bvh}\\]\\}\n$")
+# a script's diagnostics are in the JSON only, as for check --format=json
+hal_cli_test(diff_json_bad_script ARGS diff --format json ${src}/tests/lang/e041_b_to_y.hal ${swing_capture} STATUS 1
+  STDOUT "^\\{\"a\":\"[^\"]*e041_b_to_y\\.hal\",\"b\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*e041_b_to_y\\.hal\",\"line\":[0-9]+,\"column\":[0-9]+,[^\n]*\"code\":\"E041\"[^\n]*\\}\\]\\}\n$"
+  STDERR "^$")
+hal_cli_test(diff_json_bad_option ARGS diff --format json ${swing_capture} ${swing_capture} --fail-above -1 STATUS 2
+  STDOUT "^\\{\"a\":\"[^\"]*swing\\.bvh\",\"b\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"severity\":\"error\",\"message\":\"--fail-above must be 0 or more\"\\}\\]\\}\n$")
+# the report is printed and the command fails: the report carries the error
+hal_cli_test(diff_json_fail_above ARGS diff --format json ${swing_capture} ${src}/tests/cli/diff/shifted.bvh --fail-above 0.5 STATUS 1
+  STDOUT "^\\{\"a\":[^\n]*,\"max_angle\":1,[^\n]*\"dofs\":\\[[^\n]*\\],\"errors\":1,\"diagnostics\":\\[\\{\"severity\":\"error\",\"message\":\"the motions differ by up to 1\\.000 deg \\(Hips\\.Yrotation\\), more than --fail-above 0\\.5\"\\}\\]\\}\n$")
+hal_cli_test(measure_cvi_json_missing ARGS measure cvi missing.bvh --joint x -o x.svg --format json STATUS 2
+  STDOUT "^\\{\"file\":\"missing\\.bvh\",\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$" ABSENT x.svg)
+hal_cli_test(measure_cvi_json_unknown_format ARGS measure cvi ${src}/README.md --joint x -o x.svg --format json STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*README\\.md\",\"errors\":1,\"diagnostics\":\\[${json_readme}\\]\\}\n$" ABSENT x.svg)
+hal_cli_test(measure_cvi_json_malformed ARGS measure cvi ${src}/tests/formats/bvh_nan.bvh --joint x -o x.svg --format json STATUS 1
+  STDOUT "^\\{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"line\":20,\"column\":10,[^\n]*\"code\":\"E113\"[^\n]*\\}\\]\\}\n$"
+  STDERR "^$" ABSENT x.svg)
+hal_cli_test(measure_cvi_json_unknown_joint ARGS measure cvi ${swing_capture} --joint leftknee -o x.svg --format json STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*swing\\.bvh\",\"severity\":\"error\",\"message\":\"unknown joint 'leftknee' \\(did you mean 'LeftKnee'\\?\\)\"\\}\\]\\}\n$"
+  ABSENT x.svg)
+hal_cli_test(measure_cvi_json_bad_figure ARGS measure cvi ${swing_capture} --joint LeftKnee -o x.pdf --format json STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"x\\.pdf\",\"severity\":\"error\",\"message\":\"'x\\.pdf': a figure is written as \\.svg or \\.png\"\\}\\]\\}\n$"
+  ABSENT x.pdf)
+hal_cli_test(measure_views_json_missing ARGS measure views missing.bvh --format json STATUS 2
+  STDOUT "^\\{\"file\":\"missing\\.bvh\",\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$")
+hal_cli_test(measure_views_json_asf_is_bvh ARGS measure views ${step_amc} --asf ${swing_capture} --format json STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*step\\.amc\",\"errors\":1,\"diagnostics\":\\[${json_asf_is_bvh}\\]\\}\n$")
+hal_cli_test(measure_views_json_no_legs ARGS measure views ${swing_capture} --format json STATUS 2
+  STDOUT "^\\{\"file\":\"[^\"]*swing\\.bvh\",\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*swing\\.bvh\",\"severity\":\"error\",\"message\":\"'[^']*swing\\.bvh' has no legs to measure: name joints with --joints\"\\}\\]\\}\n$")
+hal_cli_test(compress_bench_json_missing ARGS compress-bench --format json -q missing.bvh STATUS 2
+  STDOUT "^\\{\"clips\":\\[\\],\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$"
+  STDERR "^hal: error: cannot read 'missing\\.bvh': No such file or directory\n$")
+hal_cli_test(compress_bench_json_unknown_format ARGS compress-bench --format json -q ${src}/README.md STATUS 2
+  STDOUT "^\\{\"clips\":\\[\\],\"errors\":1,\"diagnostics\":\\[${json_readme}\\]\\}\n$")
+hal_cli_test(compress_bench_json_malformed ARGS compress-bench --format json -q ${src}/tests/formats/bvh_nan.bvh STATUS 1
+  STDOUT "^\\{\"clips\":\\[\\],\"errors\":1,\"diagnostics\":\\[\\{\"file\":\"[^\"]*bvh_nan\\.bvh\",\"line\":20,\"column\":10,[^\n]*\"code\":\"E113\"[^\n]*\\}\\]\\}\n$"
+  STDERR "^$")
+hal_cli_test(compress_bench_json_nothing ARGS compress-bench --format json STATUS 2
+  STDOUT "^\\{\"clips\":\\[\\],\"errors\":1,\"diagnostics\":\\[\\{\"severity\":\"error\",\"message\":\"no capture to compress: give files or --list\"\\}\\]\\}\n$")
+# one clip measured, one missing: the report has the first, and the second's error after the clips
+hal_cli_test(compress_bench_json_one_missing ARGS compress-bench --format json -q ${swing_capture} missing.bvh STATUS 2
+  STDOUT "^\\{\"clips\":\\[\\{\"file\":\"[^\"]*swing\\.bvh\",\"frames\":120,[^\n]*\\}\\],\"errors\":1,\"diagnostics\":\\[${json_missing}\\]\\}\n$")
