@@ -18,6 +18,21 @@ if(HAL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The libFuzzer targets (fuzz/, docs/fuzzing.md; tools/fuzz.sh builds them in
+# a build folder of their own): every library gets libFuzzer's coverage
+# instrumentation and the sanitizers, in that build only.
+option(HAL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+set(hal_fuzz_enabled OFF)
+if(HAL_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(hal_fuzz_enabled ON)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "HAL_FUZZ needs clang's libFuzzer (configure with -DCMAKE_CXX_COMPILER=clang++): no fuzz targets")
+  endif()
+endif()
+
 # Debian packages only (see README.md).
 find_package(Boost 1.74 REQUIRED)          # Spirit X3, Fusion (header-only)
 find_package(fmt REQUIRED)
@@ -53,6 +68,9 @@ add_subdirectory(viewer)
 add_subdirectory(cli)
 add_subdirectory(lsp)
 add_subdirectory(tools)
+if(hal_fuzz_enabled)
+  add_subdirectory(fuzz)
+endif()
 
 if(HAL_BUILD_TESTS)
   enable_testing()

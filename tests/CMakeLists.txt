@@ -95,6 +95,7 @@ endforeach()
 
 # ---- command-line behaviour: exit status and output -------------------------
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # ---- the docs show what the tool does ---------------------------------------
 add_test(NAME docs.notation_example
