@@ -35,7 +35,7 @@
 // Options: paper margin in (0, 0.5]; smooth continuity 0..2, sign points
 // 4..64, margin in (0, 0.5], ends rest | free-translations | free; output
 // rate the script's, one of {1, 24, 120, 1000} or any in [1, 1000], capped so
-// that a motion has at most 50,000 frames.
+// that a motion has at most 20,000 frames (or the script's).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -150,7 +150,7 @@ compiler::CompileOptions options_from(Bytes& b, compiler::Method method, const c
     static const double rates[] = {1, 24, 120, 1000};
     unsigned r = b.below(6);
     o.rate = r == 0 ? 0 : r < 5 ? rates[r - 1] : 1 + 999 * b.unit();
-    if (compiler::output_frames(script, action, o) > 50000) o.rate = 0;
+    if (compiler::output_frames(script, action, o) > 20000) o.rate = 0;
     return o;
 }
 
@@ -175,17 +175,19 @@ void require_within_atoms(const checked::Track& track, double script_rate, const
         value.push_back(value.back() + a.displacement);
     }
     double rate = clip.rate();
+    std::size_t k = 0;  // the first atom that ends at or after the sample's instant (times increase)
     for (std::size_t f = 0; f < clip.frames; ++f) {
         double t = f / rate, x = clip.at(f, column);
         double eps = 1e-12 * std::max(1.0, t);
+        while (k < track.atoms.size() && start[k + 1] + eps < t) ++k;
         double lo = INFINITY, hi = -INFINITY, scale = 0;
-        for (std::size_t k = 0; k < track.atoms.size(); ++k)
-            if (start[k] - eps <= t && t <= start[k + 1] + eps) {
-                lo = std::min({lo, value[k], value[k + 1]});
-                hi = std::max({hi, value[k], value[k + 1]});
-                scale = std::max({scale, std::abs(value[k]), std::abs(value[k + 1]), std::abs(track.atoms[k].displacement)});
+        for (std::size_t j = k; j < track.atoms.size() && start[j] - eps <= t; ++j)  // k, and k + 1 at a border
+            if (t <= start[j + 1] + eps) {
+                lo = std::min({lo, value[j], value[j + 1]});
+                hi = std::max({hi, value[j], value[j + 1]});
+                scale = std::max({scale, std::abs(value[j]), std::abs(value[j + 1]), std::abs(track.atoms[j].displacement)});
             }
-        if (t > start.back()) lo = hi = value.back(), scale = std::abs(value.back());
+        if (k == track.atoms.size()) lo = hi = value.back(), scale = std::abs(value.back());  // past the end
         double slack = 1e-9 * scale + 1e-300;
         require(lo - slack <= x && x <= hi + slack, "every sample within its atom's values",
                 fmt::format("{} {}.{} frame {} (t = {} s): {} outside [{}, {}]", what, track.joint, track.channel, f, t, x, lo, hi));
@@ -214,10 +216,12 @@ void compile_and_bound(const checked::Script& script, const runtime::Skeleton& s
             require_within_atoms(track, script.rate, clip, *column, what);
         }
     }
-    for (std::size_t c = 0; c < clip.channels; ++c)
-        if (!driven[c])
-            for (std::size_t f = 0; f < clip.frames; ++f)
-                require(clip.at(f, c) == rest_value(skeleton, c), "a channel no track drives keeps its rest value", what);
+    for (std::size_t c = 0; c < clip.channels; ++c) {
+        if (driven[c]) continue;
+        double rest = rest_value(skeleton, c);
+        for (std::size_t f = 0; f < clip.frames; ++f)
+            require(clip.at(f, c) == rest, "a channel no track drives keeps its rest value", what);
+    }
 }
 
 }  // namespace
