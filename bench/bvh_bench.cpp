@@ -1,7 +1,9 @@
 // Throughput of the BVH reader (bytes per second of the whole file; the
 // MOTION section is all but a few kB of it) on a generated ~20 MB file held
 // in memory, and on the largest BVH of the motion-capture corpus when it is
-// present ($HAL_MOCAP_DIR or ../shared/mocap); and of the writer.
+// present ($HAL_MOCAP_DIR or ../shared/mocap); of checking without keeping the
+// values (hal info), the line table, and of the writer (whole, and through a
+// chunked buffer as hal convert writes) and its value text.
 // Run: build/bench/hal_bench_runtime --benchmark_filter=Bvh
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -10,12 +12,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 
 #include "corpus/corpus.hpp"
 #include "runtime/bvh.hpp"
+#include "runtime/value_text.hpp"
 
 namespace {
 
@@ -97,6 +101,30 @@ void read_benchmark(benchmark::State& state, const std::string& text) {
 void BM_BvhReadGenerated(benchmark::State& state) { read_benchmark(state, generated()); }
 BENCHMARK(BM_BvhReadGenerated)->Unit(benchmark::kMillisecond);
 
+// What hal info does: every frame read and checked, no value kept.
+void BM_BvhCheckGeneratedValuesUnkept(benchmark::State& state) {
+    hal::SourceFile file("bench.bvh", generated());
+    hal::runtime::BvhReadOptions options;
+    options.keep_values = false;
+    for (auto _ : state) {
+        hal::Diagnostics diagnostics;
+        auto motion = hal::runtime::read_bvh(file, diagnostics, options);
+        benchmark::DoNotOptimize(motion);
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * generated().size()));
+}
+BENCHMARK(BM_BvhCheckGeneratedValuesUnkept)->Unit(benchmark::kMillisecond);
+
+// The line table every SourceFile builds (a diagnostic's line and column).
+void BM_SourceFileLineTable(benchmark::State& state) {
+    for (auto _ : state) {
+        hal::SourceFile file("bench.bvh", std::shared_ptr<const void>(), generated());
+        benchmark::DoNotOptimize(file.line_count());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * generated().size()));
+}
+BENCHMARK(BM_SourceFileLineTable)->Unit(benchmark::kMillisecond);
+
 void BM_BvhReadLargestCorpusFile(benchmark::State& state) {
     const std::string& text = largest_corpus_bvh();
     if (text.empty()) {
@@ -120,6 +148,37 @@ void BM_BvhWriteGenerated(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
 }
 BENCHMARK(BM_BvhWriteGenerated)->Unit(benchmark::kMillisecond);
+
+// The same text through a 1 MiB buffer handed on (and dropped) chunk by
+// chunk, as hal convert writes its file.
+void BM_BvhWriteGeneratedChunked(benchmark::State& state) {
+    hal::SourceFile file("bench.bvh", generated());
+    hal::Diagnostics diagnostics;
+    auto motion = hal::runtime::read_bvh(file, diagnostics);
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        bytes = 0;
+        hal::runtime::TextSink sink([&bytes](std::string_view piece) { bytes += piece.size(); });
+        hal::runtime::write_bvh(*motion, sink);
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(BM_BvhWriteGeneratedChunked)->Unit(benchmark::kMillisecond);
+
+// One value's text (the writers' fixed 6 decimals), on the generated file's values.
+void BM_AppendValue(benchmark::State& state) {
+    hal::SourceFile file("bench.bvh", generated());
+    hal::Diagnostics diagnostics;
+    const std::vector<double>& values = hal::runtime::read_bvh(file, diagnostics)->clip.values;
+    std::string out;
+    for (auto _ : state) {
+        out.clear();
+        for (double v : values) hal::runtime::append_value(out, v);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * values.size()));
+}
+BENCHMARK(BM_AppendValue)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -97,6 +97,7 @@ void print_json(const InfoOptions& o, const Loaded& l, Size size) {
 
 int run_info(InfoOptions& o) {
     if (o.rate_given) o.load.rate = o.rate;
+    o.load.keep_values = false;  // info reports no value: every frame is checked, none kept
     int status;
     std::vector<std::string> problems;
     std::optional<Loaded> loaded = load_motion(o.file, o.load, status, std::cerr, o.format == "json" ? &problems : nullptr);

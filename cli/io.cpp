@@ -4,8 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,32 +19,102 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace hal::cli {
 
+namespace {
+
+// An open file descriptor, closed on scope exit.
+struct Descriptor {
+    int fd = -1;
+    ~Descriptor() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+// Opens `path` for reading; -1 with `error` set (as read_file words it) when
+// it cannot be read or is a directory. `info` is its fstat.
+int open_for_reading(const std::string& path, struct stat& info, std::string& error) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        error = fmt::format("cannot read '{}': {}", path, std::strerror(errno));
+        return -1;
+    }
+    if (::fstat(fd, &info) != 0 || S_ISDIR(info.st_mode)) {
+        error = S_ISDIR(info.st_mode) ? fmt::format("cannot read '{}': is a directory", path)
+                                      : fmt::format("cannot read '{}': {}", path, std::strerror(errno));
+        ::close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+// Everything left on `fd`, into `text`: one read when `size_hint` is the
+// exact size (a regular file), growing by doubling otherwise. False on a read
+// error.
+bool read_all(int fd, std::string& text, std::size_t size_hint) {
+    std::size_t used = 0;
+    text.resize(std::max<std::size_t>(size_hint + 1, 4096));  // + 1: the read that sees the end
+    for (;;) {
+        if (used == text.size()) text.resize(2 * text.size());
+        ssize_t n = ::read(fd, text.data() + used, text.size() - used);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return false;
+        if (n == 0) break;
+        used += static_cast<std::size_t>(n);
+    }
+    text.resize(used);
+    return true;
+}
+
+}  // namespace
+
 std::optional<std::string> read_file(const std::string& path, std::string& error) {
     if (path == "-") {
-        std::ostringstream buffer;
-        buffer << std::cin.rdbuf();
-        return buffer.str();
+        std::string text;
+        if (!read_all(STDIN_FILENO, text, 0)) {
+            error = "cannot read standard input: read error";
+            return std::nullopt;
+        }
+        return text;
     }
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        error = fmt::format("cannot read '{}': is a directory", path);
-        return std::nullopt;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = fmt::format("cannot read '{}': {}", path, std::strerror(errno));
-        return std::nullopt;
-    }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
+    struct stat info {};
+    Descriptor file{open_for_reading(path, info, error)};
+    if (file.fd < 0) return std::nullopt;
+    std::string text;
+    if (!read_all(file.fd, text, S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) : 0)) {
         error = fmt::format("cannot read '{}': read error", path);
         return std::nullopt;
     }
     return text;
+}
+
+std::optional<SourceFile> read_mapped(const std::string& path, std::string& error) {
+    std::optional<SourceFile> result;
+    auto too_large = [&](std::size_t size) {
+        if (size < std::numeric_limits<std::uint32_t>::max()) return false;
+        error = fmt::format("cannot read '{}': larger than 4 GiB", path);
+        return true;
+    };
+    if (path != "-") {
+        struct stat info {};
+        Descriptor file{open_for_reading(path, info, error)};
+        if (file.fd < 0) return std::nullopt;
+        const auto size = static_cast<std::size_t>(info.st_size);
+        if (S_ISREG(info.st_mode) && size > 0) {
+            if (too_large(size)) return std::nullopt;
+            void* bytes = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.fd, 0);
+            if (bytes != MAP_FAILED) {
+                std::shared_ptr<const void> owner(bytes, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+                return SourceFile(path, std::move(owner), std::string_view(static_cast<const char*>(bytes), size));
+            }
+        }
+    }
+    std::optional<std::string> text = read_file(path, error);  // standard input, a pipe, an empty file
+    if (!text || too_large(text->size())) return std::nullopt;
+    return SourceFile(path, std::move(*text));
 }
 
 namespace {
@@ -104,16 +180,24 @@ std::string path_reference(const std::string& target, const std::filesystem::pat
 }
 
 bool write_file_atomically(const std::string& path, const std::string& contents, std::string& error) {
+    return write_file_atomically(path, [&contents](const TextPieces& put) { put(contents); }, error);
+}
+
+bool write_file_atomically(const std::string& path, const std::function<void(const TextPieces&)>& produce,
+                           std::string& error) {
     std::string temporary = path + ".hal-tmp";
     {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        std::FILE* out = std::fopen(temporary.c_str(), "wb");
         if (!out) {
             error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
             return false;
         }
-        out << contents;
-        out.flush();
-        if (!out) {
+        bool written = true;
+        produce([out, &written](std::string_view piece) {
+            if (written && !piece.empty()) written = std::fwrite(piece.data(), 1, piece.size(), out) == piece.size();
+        });
+        written = std::fclose(out) == 0 && written;
+        if (!written) {
             error = fmt::format("cannot write '{}': write error", path);
             std::remove(temporary.c_str());
             return false;

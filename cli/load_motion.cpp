@@ -51,14 +51,9 @@ bool report(Reports& out, const SourceFile& file, const Diagnostics& diagnostics
 // read_source, reporting on `out` instead of standard error.
 std::optional<SourceFile> read_source_to(Reports& out, const std::string& path) {
     std::string error;
-    std::optional<std::string> text = read_file(path, error);
-    if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
-        error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
-    if (!text) {
-        out.plain(path, error);
-        return std::nullopt;
-    }
-    return SourceFile(path, std::move(*text));
+    std::optional<SourceFile> source = read_mapped(path, error);
+    if (!source) out.plain(path, error);
+    return source;
 }
 
 // The ASF for `amc`: the given one, else the one its header names (relative
@@ -122,7 +117,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         std::optional<SourceFile> source = read_source_to(reports, path);
         if (!source) return std::nullopt;
         Diagnostics diagnostics;
-        std::optional<runtime::Motion> motion = runtime::read_bvh(*source, diagnostics, {options.rate});
+        std::optional<runtime::Motion> motion = runtime::read_bvh(*source, diagnostics, {options.rate, options.keep_values});
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !motion) return std::nullopt;
         loaded.motion = std::move(*motion);
@@ -156,7 +151,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         const std::optional<SourceFile>& source = amc_source;
         Diagnostics diagnostics;
         std::optional<runtime::Clip> clip =
-            runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120)});
+            runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120), options.keep_values});
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !clip) return std::nullopt;
         loaded.motion.clip = std::move(*clip);

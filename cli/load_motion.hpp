@@ -15,6 +15,7 @@ namespace hal::cli {
 struct LoadOptions {
     std::string asf;              // the skeleton of an AMC; found beside it when empty
     std::optional<double> rate;   // overrides the file's rate (AMC: default 120)
+    bool keep_values = true;      // false: the motion is checked whole but its values are not kept (hal info)
 };
 
 enum class Format { bvh, asf, amc };

@@ -14,21 +14,25 @@ namespace hal::cli {
 
 int write_motion(const std::string& path, Format format, const runtime::Motion& motion, const std::string& source,
                  const std::string& asf) {
-    std::string text;
-    if (format == Format::amc) {
-        text = runtime::write_amc(motion.skeleton, motion.clip,
-                                  asf.empty() ? std::string() : path_reference(asf, std::filesystem::path(path).parent_path()));
-    } else {
+    std::optional<runtime::Motion> profile;
+    if (format == Format::bvh) {
         std::string problem;
-        std::optional<runtime::Motion> profile = runtime::to_bvh_profile(motion, problem);
+        profile = runtime::to_bvh_profile(motion, problem);
         if (!profile) {
             render_plain_error(std::cerr, fmt::format("cannot write '{}' as BVH: {}", source, problem));
             return status_diagnostics;
         }
-        text = runtime::write_bvh(*profile);
     }
+    const std::string header_asf =
+        format == Format::amc && !asf.empty() ? path_reference(asf, std::filesystem::path(path).parent_path()) : std::string();
+    // The text goes out in chunks of about 1 MiB, never whole in memory.
+    auto produce = [&](const TextPieces& put) {
+        runtime::TextSink sink(put);
+        if (format == Format::amc) runtime::write_amc(motion.skeleton, motion.clip, header_asf, sink);
+        else runtime::write_bvh(*profile, sink);
+    };
     std::string error;
-    if (!write_file_atomically(path, text, error)) {
+    if (!write_file_atomically(path, produce, error)) {
         render_plain_error(std::cerr, error);
         return status_usage;
     }

@@ -2,15 +2,33 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 
 namespace hal {
 
-SourceFile::SourceFile(std::string path, std::string text)
-    : path_(std::move(path)), text_(std::move(text)) {
+SourceFile::SourceFile(std::string path, std::string text) : path_(std::move(path)) {
+    auto owned = std::make_shared<const std::string>(std::move(text));
+    text_ = *owned;
+    owner_ = std::move(owned);
+    index_lines();
+}
+
+SourceFile::SourceFile(std::string path, std::shared_ptr<const void> owner, std::string_view text)
+    : path_(std::move(path)), owner_(std::move(owner)), text_(text) {
+    index_lines();
+}
+
+void SourceFile::index_lines() {
     // a UTF-8 byte order mark is not part of line 1: columns start after it
-    line_starts_.push_back(text_.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0);
-    for (std::uint32_t i = 0; i < text_.size(); ++i)
-        if (text_[i] == '\n') line_starts_.push_back(i + 1);
+    line_starts_.push_back(text_.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
+    const char* const begin = text_.data();
+    const char* const end = begin + text_.size();
+    for (const char* p = begin; p < end;) {
+        const void* found = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        if (!found) break;
+        p = static_cast<const char*>(found) + 1;
+        line_starts_.push_back(static_cast<std::uint32_t>(p - begin));
+    }
 }
 
 std::uint32_t SourceFile::offset_of(std::string_view piece) const {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,10 +18,14 @@ struct LineColumn {
     std::uint32_t column = 1;  // 1-based, in code points
 };
 
-// Contract: the text is shorter than 4 GiB (offsets are 32-bit).
+// Contract: the text is shorter than 4 GiB (offsets are 32-bit). The text
+// never changes; copies share it.
 class SourceFile {
 public:
     SourceFile(std::string path, std::string text);
+    // A text held by `owner` (a mapped file, say), which keeps it alive for as
+    // long as any copy of this SourceFile exists.
+    SourceFile(std::string path, std::shared_ptr<const void> owner, std::string_view text);
 
     const std::string& path() const { return path_; }
     std::string_view text() const { return text_; }
@@ -42,8 +47,11 @@ public:
     std::uint32_t line_count() const { return static_cast<std::uint32_t>(line_starts_.size()); }
 
 private:
+    void index_lines();
+
     std::string path_;
-    std::string text_;
+    std::shared_ptr<const void> owner_;  // holds the bytes text_ views
+    std::string_view text_;
     std::vector<std::uint32_t> line_starts_;
 };
 

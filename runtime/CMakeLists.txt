@@ -8,6 +8,7 @@ add_library(hal_runtime
   bvh_reader.cpp
   bvh_writer.cpp
   forward_kinematics.cpp
+  huge_pages.cpp
   mirror.cpp
   rotation.cpp
   skeleton.cpp

@@ -12,6 +12,7 @@
 #include "diagnostics/diagnostic.hpp"
 #include "diagnostics/source_file.hpp"
 #include "runtime/clip.hpp"
+#include "runtime/text_sink.hpp"
 
 namespace hal::runtime {
 
@@ -26,6 +27,10 @@ std::optional<Skeleton> read_asf(const SourceFile& file, Diagnostics& diagnostic
 
 struct AmcReadOptions {
     double rate = 120;  // AMC files do not store it
+    // False: every frame is read and checked as usual, but only one frame's
+    // values are held at a time and none is kept (the clip's `values` stay
+    // empty, `frames` is still set): for hal info.
+    bool keep_values = true;
 };
 
 // The AMC's frames as a Clip over `skeleton` (from read_asf): channel values
@@ -43,6 +48,8 @@ std::optional<Clip> read_amc(const SourceFile& file, const Skeleton& skeleton,
 // with up to 6 decimals and no trailing zeros, LF. read_amc gives the values
 // back within 0.5e-6. Contract: skeleton.source == Source::asf.
 std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf = {});
+// The same text into `sink` (flushed at the end).
+void write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf, TextSink& sink);
 
 // The skeleton file an AMC's first line names ("#!OML:ASF PATH", as CMU's
 // files and write_amc have it), or an empty string.

@@ -16,6 +16,7 @@
 #include "diagnostics/error_budget.hpp"
 #include "diagnostics/source_file.hpp"
 #include "runtime/acclaim.hpp"
+#include "runtime/decimal_scan.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -91,6 +92,7 @@ public:
         clip.frame_time = 1.0 / options_.rate;
         clip.frames = frames_;
         clip.channels = channels_;
+        if (!options_.keep_values) return clip;  // checked, not kept: no values
         values_.resize(frames_ * channels_);
         clip.values = std::move(values_);
         if (radians_) {
@@ -219,7 +221,7 @@ private:
         (void)e;
         ++frames_;
         ++serial_;
-        values_.resize(frames_ * channels_);
+        values_.resize(options_.keep_values ? frames_ * channels_ : channels_);
         frame_word_ = word;
         seen_count_ = 0;
         line_in_frame_ = 0;
@@ -308,7 +310,7 @@ private:
 
         const Bone& bone = bones_[index];
         if (bone.count > 0) ++seen_count_;
-        double* out = values_.data() + (frames_ - 1) * channels_ + bone.offset;
+        double* out = values_.data() + (options_.keep_values ? (frames_ - 1) * channels_ : 0) + bone.offset;
         for (std::uint32_t i = 0; i < bone.count; ++i) {
             while (p_ < end_ && is_blank(*p_)) ++p_;
             if (p_ == end_) {  // the file ends inside the line
@@ -324,6 +326,12 @@ private:
                 return;
             }
             double v;
+            if (const char* stop = scan_plain_decimal(p_, end_, v);
+                stop && (stop == end_ || is_blank(*stop) || *stop == '\n')) {
+                out[i] = v;  // the common case, as from_chars reads it
+                p_ = stop;
+                continue;
+            }
             auto [e, ec] = std::from_chars(p_, end_, v);
             if (ec == std::errc() && (e == end_ || is_blank(*e) || *e == '\n') && std::isfinite(v)) {
                 out[i] = v;

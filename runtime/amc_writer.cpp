@@ -9,9 +9,13 @@
 #include "runtime/value_text.hpp"
 
 namespace hal::runtime {
-std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf) {
-    std::string out = "#!OML:ASF";
-    if (!asf.empty()) out += " " + std::string(asf);
+void write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf, TextSink& sink) {
+    std::string& out = sink.text();
+    out += "#!OML:ASF";
+    if (!asf.empty()) {
+        out += ' ';
+        out += asf;
+    }
     out += "\n:FULLY-SPECIFIED\n:DEGREES\n";
     std::vector<std::size_t> offsets = skeleton.channel_offsets();
     for (std::size_t f = 0; f < clip.frames; ++f) {
@@ -27,8 +31,15 @@ std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_vi
             }
             out.push_back('\n');
         }
+        sink.maybe_flush();
     }
-    return out;
+    sink.flush();
+}
+
+std::string write_amc(const Skeleton& skeleton, const Clip& clip, std::string_view asf) {
+    TextSink whole;
+    write_amc(skeleton, clip, asf, whole);
+    return std::move(whole.text());
 }
 
 std::string amc_header_asf(std::string_view text) {

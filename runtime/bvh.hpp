@@ -8,6 +8,7 @@
 #include "diagnostics/diagnostic.hpp"
 #include "diagnostics/source_file.hpp"
 #include "runtime/clip.hpp"
+#include "runtime/text_sink.hpp"
 
 namespace hal::runtime {
 
@@ -15,6 +16,10 @@ struct BvhReadOptions {
     // Overrides the file's Frame Time (frames per second), when set to a
     // positive finite value; the file's Frame Time may then be 0 or negative.
     std::optional<double> rate;
+    // False: every frame is read and checked as usual, but no value is kept
+    // (the clip's `values` stay empty, `frames` is still set): for callers
+    // that report on the file without its motion (hal info).
+    bool keep_values = true;
 };
 
 // Reads HIERARCHY and MOTION. Accepts any channel order per joint, 0 to 6
@@ -44,6 +49,8 @@ std::string bvh_profile_problem(const Skeleton& skeleton);
 // children in index order, with the frame values in the same order. Contract
 // also: the clip matches the skeleton and its values are finite.
 std::string write_bvh(const Motion& motion);
+// The same text into `sink` (flushed at the end).
+void write_bvh(const Motion& motion, TextSink& sink);
 
 // A motion in the writer's profile with the same forward kinematics as
 // `motion` (positions of every joint and end site): ASF pre-rotations are

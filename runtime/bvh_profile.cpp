@@ -7,6 +7,7 @@
 
 #include "runtime/bvh.hpp"
 #include "runtime/forward_kinematics.hpp"
+#include "runtime/huge_pages.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -149,14 +150,19 @@ std::optional<Motion> to_bvh_profile(const Motion& original, std::string& proble
     out.clip.frame_time = clip.frame_time;
     out.clip.frames = clip.frames;
     out.clip.channels = out.skeleton.channel_count();
+    reserve_large(out.clip.values, out.clip.frames * out.clip.channels);
     out.clip.values.assign(out.clip.frames * out.clip.channels, 0.0);
     const std::vector<std::size_t> out_offsets = out.skeleton.channel_offsets();
-    for (std::size_t j = 0; j < in.joints.size(); ++j) {
-        const Joint& src = in.joints[j];
-        const Joint& dst = out.skeleton.joints[j];
-        bool keep = src.pre.isIdentity(0) && has_three_rotations(src);
-        std::size_t first_rotation = src.parent < 0 ? 3 : 0;
-        for (std::size_t f = 0; f < clip.frames; ++f) {
+    std::vector<char> kept(in.joints.size());
+    for (std::size_t j = 0; j < in.joints.size(); ++j)
+        kept[j] = in.joints[j].pre.isIdentity(0) && has_three_rotations(in.joints[j]);
+    // frame by frame (each frame's values are together in memory), joint by joint
+    for (std::size_t f = 0; f < clip.frames; ++f) {
+        for (std::size_t j = 0; j < in.joints.size(); ++j) {
+            const Joint& src = in.joints[j];
+            const Joint& dst = out.skeleton.joints[j];
+            const bool keep = kept[j];
+            const std::size_t first_rotation = src.parent < 0 ? 3 : 0;
             const double* values = clip.frame(f) + in_offsets[j];
             double* target = out.clip.frame(f) + out_offsets[j];
             Eigen::Vector3d translation = src.offset, angles = Eigen::Vector3d::Zero();

@@ -20,6 +20,8 @@
 #include "diagnostics/error_budget.hpp"
 #include "diagnostics/source_file.hpp"
 #include "runtime/bvh.hpp"
+#include "runtime/decimal_scan.hpp"
+#include "runtime/huge_pages.hpp"
 
 namespace hal::runtime {
 namespace {
@@ -447,12 +449,21 @@ private:
             std::size_t possible = static_cast<std::size_t>(end - p) / (2 * channels) + 1;
             storable = static_cast<std::size_t>(std::min<std::uint64_t>(declared, possible));
         }
-        clip.values.assign(storable * channels, 0.0);
-        double* const values = clip.values.data();
+        // Kept values are reserved once and written once, frame by frame
+        // (no zero fill first); unkept ones go to one frame's scratch row.
+        std::vector<double> scratch;
+        if (options_.keep_values) reserve_large(clip.values, storable * channels);
+        else scratch.resize(channels);
 
         std::size_t frame = 0;
         while (p < end) {
-            double* out = frame < storable ? values + frame * channels : nullptr;
+            double* out = nullptr;
+            if (!options_.keep_values) {
+                out = scratch.data();
+            } else if (frame < storable) {
+                clip.values.resize((frame + 1) * channels);  // within the reserve: no reallocation
+                out = clip.values.data() + frame * channels;
+            }
             std::size_t count = 0;
             const char* extra = nullptr;  // first value beyond `channels`
             const char* last_end = p;     // end of the last value read
@@ -462,6 +473,13 @@ private:
                 const char* start = p;
                 if (count == channels && !extra) extra = start;
                 double v;
+                if (const char* stop = scan_plain_decimal(p, end, v); stop && (stop == end || is_space(*stop))) {
+                    if (out && count < channels) out[count] = v;  // the common case, as from_chars reads it
+                    p = stop;
+                    last_end = p;
+                    ++count;
+                    continue;
+                }
                 const char* q = *p == '+' ? p + 1 : p;
                 auto r = std::from_chars(q, end, v);
                 if (r.ec == std::errc() && (r.ptr == end || is_space(*r.ptr)) && std::isfinite(v) &&
@@ -501,6 +519,7 @@ private:
             if (p < end) ++p;  // the line break
         }
         pos_ = text_.size();
+        if (options_.keep_values) clip.values.resize(std::min(frame, storable) * channels);  // a blank last line
         return frame;
     }
 

@@ -80,6 +80,13 @@ std::string bvh_profile_problem(const Skeleton& skeleton) {
 }
 
 std::string write_bvh(const Motion& motion) {
+    TextSink whole;
+    whole.text().reserve(4096 + motion.clip.frames * motion.clip.channels * 11);
+    write_bvh(motion, whole);
+    return std::move(whole.text());
+}
+
+void write_bvh(const Motion& motion, TextSink& sink) {
     const Skeleton& skeleton = motion.skeleton;
     const Clip& clip = motion.clip;
     const std::size_t n = skeleton.joints.size();
@@ -91,8 +98,7 @@ std::string write_bvh(const Motion& motion) {
     std::vector<int> order;  // joints in file order
     order.reserve(n);
 
-    std::string out;
-    out.reserve(4096 + clip.frames * clip.channels * 11);
+    std::string& out = sink.text();
     out += "HIERARCHY\n";
     // Depth-first, with an explicit stack: (joint, depth, next child).
     struct Open {
@@ -169,8 +175,9 @@ std::string write_bvh(const Motion& motion) {
             append_value(out, values[identity ? c : columns[c]]);
         }
         out += '\n';
+        sink.maybe_flush();
     }
-    return out;
+    sink.flush();
 }
 
 }  // namespace hal::runtime

@@ -7,6 +7,9 @@
 
 namespace hal::runtime {
 
+// Appends v's text: the correctly rounded 6-decimal value, as fmt's "{:.6f}"
+// then trimmed (the same bytes: exact integer arithmetic where that decides
+// the rounding, fmt itself for exact ties and very large values).
 void append_value(std::string& out, double v);
 
 }  // namespace hal::runtime

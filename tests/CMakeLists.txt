@@ -27,6 +27,7 @@ add_executable(hal_unit_tests
   unit/conversion_test.cpp
   unit/curves_test.cpp
   unit/cyclic_word_test.cpp
+  unit/decimal_scan_test.cpp
   unit/cycles_corpus_test.cpp
   unit/figures_test.cpp
   unit/fixpoint_test.cpp
@@ -63,6 +64,7 @@ add_executable(hal_unit_tests
   unit/track_builder_test.cpp
   unit/track_plot_test.cpp
   unit/unwrap_test.cpp
+  unit/value_text_test.cpp
   unit/view_invariance_test.cpp
   unit/viewer_page_test.cpp
   unit/cli_io_test.cpp)  # cli_io_test: the commands' file helpers (cli/io.hpp, in hal_front_end), tested alone

@@ -406,6 +406,34 @@ TEST(BvhErrors, FrameLines) {
                        "19:10 E111 frame 1 has 5 values, expected 9", "20:8 E111 frame 2 has 4 values, expected 9"}));
 }
 
+TEST(BvhRead, UnkeptValuesAreCheckedTheSameButNotStored) {
+    BvhReadOptions unkept;
+    unkept.keep_values = false;
+    auto kept = read(base);
+    auto checked = read(base, unkept);
+    ASSERT_TRUE(kept && checked);
+    EXPECT_EQ(checked->clip.frames, 2u);
+    EXPECT_EQ(checked->clip.channels, 9u);
+    EXPECT_TRUE(checked->clip.values.empty());
+    EXPECT_EQ(kept->clip.values.size(), 18u);
+    EXPECT_EQ(checked->skeleton.joints.size(), kept->skeleton.joints.size());
+    // every frame problem is found either way, at the same place
+    for (const std::string& bad :
+         {replace(base, "Frames: 2", "Frames: 3"), replace(base, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8"),
+          replace(base, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9 10 11"),
+          replace(base, "-1 -2 -3 -4 -5 -6 -7 -8 -9", "-1 -2 -3 -4 -5 -6 -7 -8 nan"),
+          replace(base, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5\n6 7 8 9")})
+        EXPECT_EQ(errors(bad, unkept), errors(bad));
+}
+
+TEST(BvhRead, BlankLinesBetweenAndAfterFramesKeepTheValuesInPlace) {
+    auto m = read(replace(base, "1 2 3 4 5 6 7 8 9\n", "1 2 3 4 5 6 7 8 9\n\n  \r\n") + "\n\n");
+    ASSERT_TRUE(m);
+    ASSERT_EQ(m->clip.values.size(), 18u);
+    EXPECT_EQ(m->clip.at(1, 0), -1);
+    EXPECT_EQ(m->clip.at(1, 8), -9);
+}
+
 TEST(BvhErrors, AWrongValueCountCausesNoCascade) {
     std::string text = replace(base, "Frames: 2", "Frames: 6");
     text += "1 2 3 4 5 6 7 8\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n";

@@ -37,4 +37,56 @@ TEST(WriteFileAtomically, AnErrorNamesTheFileAskedForNotTheTemporary) {
     EXPECT_EQ(error, "cannot write '" + root + "/x.bvh': No such file or directory");
 }
 
+TEST(WriteFileAtomically, PiecesAreWrittenInOrder) {
+    const fs::path path = fs::temp_directory_path() / "hal_cli_io_test_pieces.txt";
+    std::string error;
+    ASSERT_TRUE(hal::cli::write_file_atomically(
+        path.string(),
+        [](const hal::cli::TextPieces& put) {
+            put("one ");
+            put("");
+            put("two");
+        },
+        error))
+        << error;
+    std::string text;
+    ASSERT_TRUE(hal::cli::read_file(path.string(), error).has_value());
+    EXPECT_EQ(*hal::cli::read_file(path.string(), error), "one two");
+    EXPECT_FALSE(fs::exists(path.string() + ".hal-tmp"));
+    fs::remove(path);
+}
+
+TEST(ReadMapped, AFileAsItsBytesWithItsLines) {
+    const fs::path path = fs::temp_directory_path() / "hal_cli_io_test_mapped.bvh";
+    std::string error;
+    const std::string text = "HIERARCHY\r\nROOT a\n{\n";
+    ASSERT_TRUE(hal::cli::write_file_atomically(path.string(), text, error));
+    std::optional<hal::SourceFile> mapped = hal::cli::read_mapped(path.string(), error);
+    ASSERT_TRUE(mapped) << error;
+    EXPECT_EQ(mapped->text(), text);
+    EXPECT_EQ(mapped->path(), path.string());
+    EXPECT_EQ(mapped->line_count(), 4u);
+    EXPECT_EQ(mapped->line_text(2), "ROOT a");
+    hal::SourceFile copy = *mapped;  // copies share the bytes
+    mapped.reset();
+    EXPECT_EQ(copy.text(), text);
+    fs::remove(path);
+}
+
+TEST(ReadMapped, EmptyFilesMissingFilesAndFolders) {
+    const fs::path path = fs::temp_directory_path() / "hal_cli_io_test_empty.bvh";
+    std::string error;
+    ASSERT_TRUE(hal::cli::write_file_atomically(path.string(), "", error));
+    std::optional<hal::SourceFile> empty = hal::cli::read_mapped(path.string(), error);
+    ASSERT_TRUE(empty);
+    EXPECT_EQ(empty->text(), "");
+    EXPECT_EQ(empty->line_count(), 1u);
+    fs::remove(path);
+    EXPECT_FALSE(hal::cli::read_mapped(root + "/x.bvh", error));
+    EXPECT_EQ(error, "cannot read '" + root + "/x.bvh': No such file or directory");
+    const std::string folder = fs::temp_directory_path().string();
+    EXPECT_FALSE(hal::cli::read_mapped(folder, error));
+    EXPECT_EQ(error, "cannot read '" + folder + "': is a directory");
+}
+
 }  // namespace
