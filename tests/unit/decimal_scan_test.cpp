@@ -22,7 +22,9 @@ void expect_as_from_chars(const std::string& text, bool must_take = false) {
     const char* end = begin + text.size();
     double fast = 0, slow = 0;
     const char* stop = scan_plain_decimal(begin, end, fast);
-    if (must_take) EXPECT_NE(stop, nullptr) << text;
+    if (must_take) {
+        EXPECT_NE(stop, nullptr) << text;
+    }
     if (!stop) return;
     auto r = std::from_chars(begin, end, slow);
     ASSERT_EQ(r.ec, std::errc()) << text;
@@ -33,14 +35,14 @@ void expect_as_from_chars(const std::string& text, bool must_take = false) {
 TEST(DecimalScan, ReadsThePlainFormsAsFromChars) {
     for (const char* text : {"0", "-0", "7", "-12.5", "0.00833333", "23.8367", "-51.8648", "1.5e3", "1.5E+3",
                              "2.5e-3", "5.", ".5", "-.5", "12345678901234e-5", "9007199254740992", "1e22",
-                             "1e-22", "0.1 2", "3\n", "4\r\n", "-0.000000"})
+                             "1e-22", "0.1 2", "3\n", "4\r\n", "-0.000000", "0x10", "1.5.2"})
         expect_as_from_chars(text, true);
 }
 
 TEST(DecimalScan, DeclinesWhatItDoesNotDecide) {
     double v = 0;
     for (const char* text : {"", "-", ".", "+1", "--1", "1e", "1e+", "1ex", "inf", "nan", "-inf",
-                             "12345678901234567890", "3.88251e-19", "1e23", "1e-23", "18014398509481985", "0x10"}) {
+                             "12345678901234567890", "3.88251e-19", "1e23", "1e-23", "18014398509481985"}) {
         const std::string s = text;
         EXPECT_EQ(scan_plain_decimal(s.data(), s.data() + s.size(), v), nullptr) << text;
     }
