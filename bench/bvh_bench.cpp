@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -169,7 +170,8 @@ BENCHMARK(BM_BvhWriteGeneratedChunked)->Unit(benchmark::kMillisecond);
 void BM_AppendValue(benchmark::State& state) {
     hal::SourceFile file("bench.bvh", generated());
     hal::Diagnostics diagnostics;
-    const std::vector<double>& values = hal::runtime::read_bvh(file, diagnostics)->clip.values;
+    const std::optional<hal::runtime::Motion> motion = hal::runtime::read_bvh(file, diagnostics);
+    const std::vector<double>& values = motion->clip.values;
     std::string out;
     for (auto _ : state) {
         out.clear();
