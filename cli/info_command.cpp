@@ -100,6 +100,7 @@ void print_json_report(const InfoOptions& o, const Loaded& l, Size size) {
 
 int run_info(InfoOptions& o) {
     if (o.rate_given) o.load.rate = o.rate;
+    o.load.keep_values = false;  // info reports no value: every frame is checked, none kept
     int status;
     Problems problems(std::cerr, o.format == "json");
     std::optional<Loaded> loaded = load_motion(o.file, o.load, status, problems);

@@ -26,14 +26,9 @@ bool report(Problems& out, const SourceFile& file, const Diagnostics& diagnostic
 // read_source, reporting on `out` instead of standard error.
 std::optional<SourceFile> read_source_to(Problems& out, const std::string& path) {
     std::string error;
-    std::optional<std::string> text = read_file(path, error);
-    if (text && text->size() >= std::numeric_limits<std::uint32_t>::max())
-        error = fmt::format("cannot read '{}': larger than 4 GiB", path), text.reset();
-    if (!text) {
-        out.error(error, path);
-        return std::nullopt;
-    }
-    return SourceFile(path, std::move(*text));
+    std::optional<SourceFile> source = read_mapped(path, error);
+    if (!source) out.error(error, path);
+    return source;
 }
 
 // The ASF for `amc`: the given one, else the one its header names (relative
@@ -102,7 +97,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         std::optional<SourceFile> source = read_source_to(reports, path);
         if (!source) return std::nullopt;
         Diagnostics diagnostics;
-        std::optional<runtime::Motion> motion = runtime::read_bvh(*source, diagnostics, {options.rate});
+        std::optional<runtime::Motion> motion = runtime::read_bvh(*source, diagnostics, {options.rate, options.keep_values});
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !motion) return std::nullopt;
         loaded.motion = std::move(*motion);
@@ -136,7 +131,7 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         const std::optional<SourceFile>& source = amc_source;
         Diagnostics diagnostics;
         std::optional<runtime::Clip> clip =
-            runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120)});
+            runtime::read_amc(*source, loaded.motion.skeleton, diagnostics, {options.rate.value_or(120), options.keep_values});
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !clip) return std::nullopt;
         loaded.motion.clip = std::move(*clip);
