@@ -57,7 +57,8 @@ void measure_invariance(Cvi& c) {
     const std::size_t k_states = static_cast<std::size_t>(c.system);
     c.invariance.assign(c.frames, nan);
     c.counted.assign(c.frames, 0);
-    double sum = 0;
+    c.invariance_all_views.assign(c.frames, nan);
+    double sum = 0, sum_all = 0;
     std::size_t instants = 0;
     for (std::size_t k = 0; k < c.frames; ++k) {
         std::array<std::size_t, 4> votes{};
@@ -70,12 +71,18 @@ void measure_invariance(Cvi& c) {
             ++m;
         }
         c.counted[k] = m;
+        const double most = static_cast<double>(*std::max_element(votes.begin(), votes.end()));
+        if (c.views > 0) {
+            c.invariance_all_views[k] = most / static_cast<double>(c.views);
+            sum_all += c.invariance_all_views[k];
+        }
         if (m == 0) continue;
-        c.invariance[k] = static_cast<double>(*std::max_element(votes.begin(), votes.end())) / static_cast<double>(m);
+        c.invariance[k] = most / static_cast<double>(m);
         sum += c.invariance[k];
         ++instants;
     }
     c.mean_invariance = instants ? sum / static_cast<double>(instants) : nan;
+    c.mean_invariance_all_views = c.views > 0 && c.frames > 0 ? sum_all / static_cast<double>(c.frames) : nan;
 }
 
 Cvi cvi(std::span<const ViewSegmentation> views, StateSystem system) {

@@ -28,6 +28,19 @@
 // [1/k, 1] (pigeonhole) and is a multiple of 1/m; it is NaN when m = 0. The
 // mean is over the instants with m > 0.
 //
+// The same, with every view counted (`invariance_all_views`): at instant t,
+// the fraction of ALL the ring's views in the most frequent state, a view
+// without a state at t counting as disagreeing with every other (so it lies
+// in [0, 1], a multiple of 1/views, and equals the measure above where every
+// view has a state). The paper's words are "the fraction of the state s
+// among all viewpoints in our circular configuration", and it says that
+// degenerate viewpoints "degrade" the measure: its degenerate views have a
+// state (whatever the formula gives) and are in the count. This reading keeps
+// them in the count without trusting their state, a lower bound of the
+// paper's measure; the one above leaves them out, an upper bound where the
+// degenerate states would disagree. The mean is over every instant (NaN only
+// when there are no views or no frames).
+//
 // Compactness of a view: its number of segments in the system — four-state:
 // the analyzer's segments; two-state: runs of one velocity sign (successive
 // segments of one sign merged). Degenerate frames count like the others: the
@@ -81,6 +94,8 @@ struct Cvi {
     std::vector<double> invariance;         // per frame; NaN where no view has a state
     std::vector<std::size_t> counted;       // per frame: views with a state
     double mean_invariance = 0;             // NaN when no frame has a view
+    std::vector<double> invariance_all_views;  // per frame, every view counted (no state: disagreeing)
+    double mean_invariance_all_views = 0;      // NaN when there are no views or no frames
     std::vector<std::size_t> compactness;   // per view: segments (0: none)
     double mean_compactness = 0;            // over views with segments; NaN when none
 
@@ -94,8 +109,8 @@ Cvi cvi(std::span<const ViewSegmentation> views, StateSystem system);
 Cvi cvi(std::span<const ViewFunction> views, double rate, StateSystem system, const ViewInvarianceOptions& options = {});
 
 // The measure of a given state matrix (views × frames, view-major, states
-// 0..k-1 or no_state; other values are not counted): fills invariance, counted and mean_invariance of
-// `cvi` from its states. Exposed for tests and for callers that make their
+// 0..k-1 or no_state; other values are not counted): fills invariance, counted, mean_invariance,
+// invariance_all_views and mean_invariance_all_views of `cvi` from its states. Exposed for tests and for callers that make their
 // own states.
 void measure_invariance(Cvi& cvi);
 

@@ -48,6 +48,35 @@ TEST(ViewInvariance, KnownFractionsOfAStateMatrix) {
     EXPECT_DOUBLE_EQ(c.mean_invariance, (0.75 + 0.25 + 0.5 + 2.0 / 3) / 4);  // the empty instant left out
 }
 
+TEST(ViewInvariance, AllViewsCountedAViewWithoutStateDisagrees) {
+    Cvi c;
+    c.system = StateSystem::four;
+    c.views = 4;
+    c.frames = 5;
+    // as above: 3 of 4 agree; all differ; 2 and 2; 2 of 3 with a state (of 4 views); none with a state
+    const std::int8_t n = no_state;
+    std::vector<std::vector<std::int8_t>> rows = {{0, 0, 0, 2, n}, {0, 1, 0, 2, n}, {0, 2, 1, 1, n}, {1, 3, 1, n, n}};
+    for (const auto& r : rows) c.states.insert(c.states.end(), r.begin(), r.end());
+    measure_invariance(c);
+    EXPECT_EQ(c.invariance_all_views, (std::vector<double>{0.75, 0.25, 0.5, 0.5, 0}));
+    EXPECT_DOUBLE_EQ(c.mean_invariance_all_views, (0.75 + 0.25 + 0.5 + 0.5 + 0) / 5);  // every instant counted
+    EXPECT_EQ(c.invariance[3], 2.0 / 3);  // the other reading: the view without a state left out
+}
+
+TEST(ViewInvariance, AllViewsCountedEqualsTheMeasureWhenEveryViewHasAState) {
+    Cvi c;
+    c.system = StateSystem::two;
+    c.views = 3;
+    c.frames = 3;
+    c.states = {0, 1, 0, 0, 1, 1, 1, 1, 0};
+    measure_invariance(c);
+    EXPECT_EQ(c.invariance_all_views, c.invariance);
+    EXPECT_EQ(c.mean_invariance_all_views, c.mean_invariance);
+    Cvi none;
+    measure_invariance(none);
+    EXPECT_TRUE(std::isnan(none.mean_invariance_all_views));
+}
+
 TEST(Compactness, SineHasEightSegmentsInTwoPeriods) {
     // sin from 0 over two periods: G R Y B G R Y B (extrema and inflections
     // every quarter period, 30 frames, far above the 50 ms artifact length);
