@@ -24,7 +24,9 @@ void add_lsp_command(CLI::App& app, int& status) {
     sub->add_flag("--stdio", options->stdio, "Talk over standard input and output (the default and only transport)");
     sub->footer("Started by an editor, not by hand: it reads JSON-RPC messages with Content-Length headers on\n"
                 "standard input and answers on standard output. Diagnostics (as 'hal check', on open and on every\n"
-                "change), formatting (as 'hal fmt') and completion; docs/editors.md says how to set up an editor.\n"
+                "change), formatting (as 'hal fmt'), hover (kinetemes, times, track names), completion, definition\n"
+                "and references (action names, across imports) and document symbols; docs/editors.md says how to\n"
+                "set up an editor.\n"
                 "Exit status: 0 after the client's shutdown and exit, 1 when the input ends or exit comes without\n"
                 "shutdown.");
     sub->callback([options, &status] {

@@ -1,6 +1,7 @@
 #include "lsp/hover.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,9 @@
 #include "grammar/channel.hpp"
 #include "grammar/kineteme.hpp"
 #include "grammar/number.hpp"
+#include "runtime/body_axes.hpp"
+#include "runtime/forward_kinematics.hpp"
+#include "runtime/mirror.hpp"
 
 namespace hal::lsp {
 namespace {
@@ -78,11 +82,57 @@ std::string toward(const Eigen::Vector3d& u) {
     return out;
 }
 
+// The anatomical words of the axes toward() names, in its order: up / down,
+// forwards / backwards, to the left / to the right — the latter with
+// "outwards" or "inwards" when the moving point is off the midline (`side`:
+// its distance from the sagittal plane, + on the left) by more than 1e-6 of
+// the skeleton's size.
+std::string anatomical(const Eigen::Vector3d& u, const runtime::BodyAxes& body, double side, double size) {
+    std::vector<int> axes;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(u[i]) >= 0.3 * u.norm()) axes.push_back(i);
+    std::sort(axes.begin(), axes.end(), [&](int a, int b) { return std::abs(u[a]) > std::abs(u[b]); });
+    std::vector<std::string> words;
+    for (int i : axes) {
+        Eigen::Vector3d e = (u[i] > 0 ? 1.0 : -1.0) * Eigen::Vector3d::Unit(i);
+        if (e == body.up) words.emplace_back("up");
+        else if (e == -body.up) words.emplace_back("down");
+        else if (e == body.forward) words.emplace_back("forwards");
+        else if (e == -body.forward) words.emplace_back("backwards");
+        else {
+            bool to_left = e == body.left;
+            if (std::abs(side) > 1e-6 * size) words.emplace_back((side > 0) == to_left ? "outwards" : "inwards");
+            words.emplace_back(to_left ? "to the left" : "to the right");
+        }
+    }
+    return fmt::format("{}", fmt::join(words, ", "));
+}
+
 std::string duration_text(const ast::Quantity& q, std::optional<double> frames, std::optional<double> rate) {
     std::string written = fmt::format("{}{}", q.number, q.unit);
     if (!frames) return fmt::format("**{}** — a duration: `f` frames, `s` seconds, `ms` milliseconds", written);
     if (!rate) return fmt::format("**{}** — {:g} frames", written, *frames);
     return fmt::format("**{}** — {:g} frames, {:g} s at rate {:g}", written, *frames, *frames / *rate, *rate);
+}
+
+// A modifier's value written without a unit, as the modifier reads it
+// (nullopt when the number does not read or the modifier is unknown).
+std::optional<std::string> modifier_text(const ast::Modifier& m) {
+    std::optional<double> v = number_of(m.value.number);
+    if (!v) return std::nullopt;
+    std::string written = fmt::format("**{} {}**", m.keyword, m.value.number);
+    if (m.keyword == "speed")
+        return *v > 0 ? fmt::format("{} — every duration of the part divided by {:g}: it lasts {:g} times as long",
+                                    written, *v, 1 / *v)
+                      : fmt::format("{} — a speed factor must be positive", written);
+    if (m.keyword == "phase")
+        return fmt::format("{} — start {:g} of the way into the part's cycle (a time takes a unit: `phase 66f`)",
+                           written, *v);
+    if (m.keyword == "repeat") return fmt::format("{} — the part {:g} times", written, *v);
+    if (m.keyword == "amplitude") return fmt::format("{} — every displacement of the part × {:g}", written, *v);
+    if (m.keyword == "duration")
+        return fmt::format("{} — a duration: `f` frames, `s` seconds, `ms` milliseconds", written);
+    return std::nullopt;
 }
 
 }  // namespace
@@ -114,7 +164,18 @@ std::string limb_motion(const runtime::Skeleton& skeleton, std::string_view join
     if (!bone || bone->norm() == 0) return "";
     Eigen::Vector3d u = axis.cross(*bone);
     if (u.norm() < 1e-9 * bone->norm()) return fmt::format("a positive value turns {}'s bone about itself", joint.name);
-    return fmt::format("a positive value moves {} toward {} (at the rest pose, in the skeleton's axes)", tip, toward(u));
+    std::optional<runtime::BodyAxes> body = runtime::body_axes(skeleton);
+    if (!body)
+        return fmt::format("a positive value moves {} toward {} (at the rest pose, in the skeleton's axes)", tip,
+                           toward(u));
+    // the tip's side of the body, for outwards / inwards
+    runtime::Pose rest;
+    std::vector<double> frame = runtime::rest_frame(skeleton);
+    runtime::ForwardKinematics(skeleton).pose(frame.data(), rest);
+    Eigen::Vector3d at = rest.joints[static_cast<std::size_t>(j)] + *bone;
+    double side = body->left.dot(at) - body->midline;
+    return fmt::format("a positive value moves {} toward {} ({}) at the rest pose", tip, toward(u),
+                       anatomical(u, *body, side, runtime::skeleton_height(skeleton)));
 }
 
 std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset,
@@ -125,10 +186,36 @@ std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& scr
             rate = number_of(r->rate.number);
             if (rate && *rate <= 0) rate.reset();
         }
+    // A time outside atoms: "duration 2s", "then transition 0.4s", "then hold 30f",
+    // a modifier's "phase 66f" or "duration 3s"; a modifier's number without a
+    // unit ("speed 0.75", "phase 0.5", "repeat 3", "amplitude 1.2"): what it does.
+    auto on_quantity = [&](const ast::Quantity& q) {
+        if (q.number.empty()) return false;
+        Span span = quantity_span(file, q);
+        return offset >= span.begin && offset < span.end;
+    };
+    auto time_hover = [&](const ast::Quantity& q) {
+        return HoverText{duration_text(q, frames_of(q, rate), rate), quantity_span(file, q)};
+    };
     for (const ast::Item& item : script.items) {
         const auto* action = std::get_if<ast::Action>(&item);
         if (!action) continue;
         for (const ast::ActionItem& entry : action->items) {
+            if (const auto* line = std::get_if<ast::DurationLine>(&entry)) {
+                if (on_quantity(line->duration)) return time_hover(line->duration);
+                continue;
+            }
+            if (const auto* play = std::get_if<ast::PlayLine>(&entry)) {
+                if (on_quantity(play->duration)) return time_hover(play->duration);
+                for (const ast::Modifier& m : play->modifiers) {
+                    if (!on_quantity(m.value)) continue;
+                    if (!m.value.unit.empty()) return time_hover(m.value);
+                    std::optional<std::string> text = modifier_text(m);
+                    if (!text) return std::nullopt;
+                    return HoverText{std::move(*text), quantity_span(file, m.value)};
+                }
+                continue;
+            }
             const auto* track = std::get_if<ast::Track>(&entry);
             if (!track) continue;
             std::string name = fmt::format("{}.{}", track->head.name.joint, track->head.name.channel);

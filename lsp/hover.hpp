@@ -22,7 +22,12 @@ struct HoverText {
 };
 
 // The hover at byte `offset` of `file` (parsed as `script`), if it is on a
-// kineteme, an atom's duration or a track name. `skeleton` (the script's, or
+// kineteme, a track name, or a number with a time unit: an atom's duration,
+// a "duration" line's, a transition's or hold's ("then hold 30f"), a
+// modifier's ("phase 66f", "duration 3s") — each "**2s** — 240 frames, 2 s at
+// rate 120" (frames only without a rate; what the units are when its unit is
+// not f, s or ms) — or a modifier's number without a unit ("speed 0.75": what
+// it does to the part). `skeleton` (the script's, or
 // null) adds to a track name what a positive value does (limb_motion).
 std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& script, std::uint32_t offset,
                                   const runtime::Skeleton* skeleton = nullptr);
@@ -30,9 +35,14 @@ std::optional<HoverText> hover_at(const SourceFile& file, const ast::Script& scr
 // What a positive value of the channel does at the rest pose, by forward
 // kinematics: a rotation moves the tip of the joint's bone (its first child,
 // or its end site) along axis × bone — named by the skeleton's axes that
-// carry at least 30% of that motion, largest first ("moves LeftKnee toward
-// −Z"); a translation moves the joint along its axis. "" when the skeleton
-// has no such joint or channel, or the joint has no bone.
+// carry at least 30% of that motion, largest first, and, when the skeleton's
+// geometry tells which way is up, left and forward (runtime/body_axes.hpp),
+// by the body's directions in the same order: "a positive value moves
+// LeftKnee toward −Z (backwards) at the rest pose", "toward +X (outwards, to
+// the left)" (outwards / inwards for a tip off the midline); when it does
+// not, "(at the rest pose, in the skeleton's axes)". A translation moves the
+// joint along its axis. "" when the skeleton has no such joint or channel,
+// or the joint has no bone.
 std::string limb_motion(const runtime::Skeleton& skeleton, std::string_view joint, std::string_view channel);
 
 }  // namespace hal::lsp

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <tuple>
 
 #include "cli/io.hpp"
 #include "cli/script_front_end.hpp"
@@ -317,11 +318,33 @@ json Server::names(const json& params, bool definition) {
             return json::array({{{"uri", uri_of_path(*path)}, {"range", to_json(Range{})}}});
     if (!name) return nullptr;
     bool declaration = !definition && params.value("context", json::object()).value("includeDeclaration", false);
-    std::vector<Place> places = definition ? definitions(front.program, *name) : references(front.program, *name, declaration);
+    std::vector<Place> places = definitions(front.program, *name);
+    if (!definition) {
+        if (places.empty()) {  // not defined where it is visible: the plays of this script
+            places = references(front.program, *name, declaration);
+        } else {  // this document's program first, then the other open documents'
+            std::vector<const compose::Program*> programs{&front.program};
+            for (const auto& [other, analysis] : analyses_)
+                if (other != uri && analysis.front && documents_.find(other)) programs.push_back(&analysis.front->program);
+            places = references(programs, places.front(), *name, declaration);
+        }
+    }
+    // an open document's URI for its file (as the client named it), else the file's
+    std::map<std::string, std::string> open_uris;
+    for (const auto& [open_uri, doc] : documents_.all()) open_uris.emplace(uri_of_path(path_for(open_uri)), open_uri);
+    std::vector<std::pair<std::string, Range>> found;
+    for (const Place& p : places) {
+        std::string file_uri = p.file == &front.file() ? uri : uri_of_path(p.file->path());
+        if (auto it = open_uris.find(file_uri); it != open_uris.end()) file_uri = it->second;
+        found.emplace_back(std::move(file_uri), range_of(*p.file, p.span));
+    }
+    if (!definition)  // by file, then place
+        std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+            return std::tie(a.first, a.second.start.line, a.second.start.character) <
+                   std::tie(b.first, b.second.start.line, b.second.start.character);
+        });
     json out = json::array();
-    for (const Place& p : places)
-        out.push_back({{"uri", p.file == &front.file() ? uri : uri_of_path(p.file->path())},
-                       {"range", to_json(range_of(*p.file, p.span))}});
+    for (const auto& [file_uri, range] : found) out.push_back({{"uri", file_uri}, {"range", to_json(range)}});
     return out;
 }
 

@@ -4,7 +4,9 @@
 // It answers initialize, shutdown, textDocument/formatting (hal fmt of the
 // whole document; null when it does not parse), textDocument/completion
 // (completion.hpp), textDocument/hover (hover.hpp), textDocument/documentSymbol,
-// definition and references (symbols.hpp: action names); it takes the notifications initialized, exit,
+// definition and references (symbols.hpp: action names; references are
+// searched in the programs of every open document, so an importer's plays
+// count); it takes the notifications initialized, exit,
 // textDocument/didOpen, didChange (full and incremental) and didClose. On
 // every open and change it checks the document exactly as hal check does
 // (cli/script_front_end.hpp: imports — read from the open documents first,

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <set>
 
 #include "lsp/publish.hpp"
+#include "lsp/uri.hpp"
 
 namespace hal::lsp {
 namespace {
@@ -89,6 +91,44 @@ std::vector<Place> definitions(const compose::Program& program, const std::strin
     definitions_in(program.main(), name, out);
     for (std::size_t m : program.main().imports)
         if (m < program.modules.size()) definitions_in(*program.modules[m], name, out);
+    return out;
+}
+
+std::optional<std::size_t> defining_module(const compose::Program& program, std::size_t m, const std::string& name) {
+    auto defines = [&](std::size_t k) {
+        for (const ast::Item& item : program.modules[k]->ast.items)
+            if (const auto* action = std::get_if<ast::Action>(&item); action && action->open.name == name) return true;
+        return false;
+    };
+    if (m >= program.modules.size()) return std::nullopt;
+    if (defines(m)) return m;
+    for (std::size_t k : program.modules[m]->imports)
+        if (k < program.modules.size() && defines(k)) return k;
+    return std::nullopt;
+}
+
+std::vector<Place> references(const std::vector<const compose::Program*>& programs, const Place& definition,
+                              const std::string& name, bool declaration) {
+    const std::string defining = uri_of_path(definition.file->path());
+    std::set<std::string> seen;  // files already searched
+    std::vector<Place> out;
+    for (const compose::Program* program : programs)
+        for (std::size_t m = 0; m < program->modules.size(); ++m) {
+            const compose::Module& module = *program->modules[m];
+            std::string here = uri_of_path(module.file->path());
+            if (!seen.insert(here).second) continue;
+            std::optional<std::size_t> d = defining_module(*program, m, name);
+            if (!d || uri_of_path(program->modules[*d]->file->path()) != defining) continue;
+            for (const ast::Item& item : module.ast.items) {
+                const auto* action = std::get_if<ast::Action>(&item);
+                if (!action) continue;
+                if (declaration && *d == m && action->open.name == name)
+                    out.push_back({module.file.get(), module.file->span_of(action->open.name)});
+                for (const ast::ActionItem& entry : action->items)
+                    if (const auto* play = std::get_if<ast::PlayLine>(&entry); play && plays_action(*play) && play->name == name)
+                        out.push_back({module.file.get(), module.file->span_of(play->name)});
+            }
+        }
     return out;
 }
 

@@ -3,8 +3,10 @@
 //   - document symbols: each action (its name; from "action" to "end") with
 //     its tracks (joint.channel) as children;
 //   - an action name's definitions ("action NAME" in the script, then in
-//     its imports in import order) and references (the "play NAME" and
-//     "then NAME" lines of the script, and its definition in it);
+//     its imports in import order) and references: the "play NAME" and
+//     "then NAME" lines that play that definition, in every script of the
+//     programs searched (the open documents' and the files they import,
+//     transitively), and the definition itself;
 //   - the file an import line names.
 #pragma once
 
@@ -39,5 +41,20 @@ std::optional<std::string> import_at(const SourceFile& file, const ast::Script& 
 std::vector<Place> definitions(const compose::Program& program, const std::string& name);
 // Where the main script plays `name`, and (with `declaration`) where it defines it.
 std::vector<Place> references(const compose::Program& program, const std::string& name, bool declaration);
+
+// The module that module `m` of `program` plays `name` from: m itself when it
+// defines it, else its first import (in import order) that does — the
+// resolution of definitions() and of the composition (compose/program.hpp:
+// a module sees its own actions and its direct imports'). nullopt when none.
+std::optional<std::size_t> defining_module(const compose::Program& program, std::size_t m, const std::string& name);
+
+// The references of the action `name` defined at `definition`, across files:
+// in every module of `programs` (each file searched once, by its path, in
+// the order met), the plays of `name` that resolve (defining_module) to the
+// file of `definition`; with `declaration`, that file's "action NAME" too.
+// A module that did not check has no imports loaded: only its own actions
+// resolve there.
+std::vector<Place> references(const std::vector<const compose::Program*>& programs, const Place& definition,
+                              const std::string& name, bool declaration);
 
 }  // namespace hal::lsp

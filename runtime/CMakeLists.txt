@@ -6,6 +6,7 @@ add_library(hal_runtime
   asf_reader.cpp
   bvh_profile.cpp
   bvh_reader.cpp
+  body_axes.cpp
   bvh_writer.cpp
   forward_kinematics.cpp
   mirror.cpp

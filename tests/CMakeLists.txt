@@ -8,6 +8,7 @@ add_executable(hal_unit_tests
   unit/acclaim_malformed_test.cpp
   unit/acclaim_test.cpp
   unit/active_set_qp_test.cpp
+  unit/body_axes_test.cpp
   unit/bvh_malformed_test.cpp
   unit/bvh_test.cpp
   unit/camera_ring_test.cpp

@@ -12,7 +12,9 @@ usage: lsp_client.py HAL SOURCE_DIR
      random edits (fixed seed), each followed by a request: every request gets
      its reply and the server stays up;
   4. completion after a G atom: exactly B, R (and H under hal 2), never Y;
-     hover on that G: its meaning, times and values;
+     hover on that G: its meaning, times and values; hover on a transition's
+     time and on a track name (which way it moves the limb); references of
+     walk.hal's action in walk.hal and in sequence.hal, which imports it;
   5. formatting of every example, as written and with its blanks scrambled,
      equals `hal fmt` of the same text;
   6. an unknown request gets MethodNotFound; shutdown, exit: exit status 0.
@@ -296,6 +298,47 @@ def main():
         if (reply.get("result") or {}).get("contents", {}).get("value") != want:
             fail("hover on G in %s: %s" % (name, reply))
         c.notify("textDocument/didClose", {"textDocument": {"uri": u}})
+
+    # 4b. hover on a time outside atoms and on a track name; references of
+    # walk.hal's action walk, which sequence.hal (open, importing it) plays
+    seq_path = os.path.join(SOURCE, "examples", "sequence.hal")
+    walk_path = os.path.join(SOURCE, "examples", "walk.hal")
+    seq, walk = open(seq_path).read(), open(walk_path).read()
+    for path, text in ((seq_path, seq), (walk_path, walk)):
+        c.notify("textDocument/didOpen", {"textDocument": {"uri": uri_of(path), "languageId": "hal", "version": 1,
+                                                           "text": text}})
+
+    def position_of(text, offset):  # ASCII files
+        return {"line": text.count("\n", 0, offset), "character": offset - (text.rfind("\n", 0, offset) + 1)}
+
+    def hover_text(path, text, offset):
+        reply, _ = c.request("textDocument/hover", {"textDocument": {"uri": uri_of(path)},
+                                                    "position": position_of(text, offset)})
+        return (reply.get("result") or {}).get("contents", {}).get("value")
+    got = hover_text(seq_path, seq, seq.index("then transition 0.5s") + len("then transition "))
+    if got != "**0.5s** — 60 frames, 0.5 s at rate 120":
+        fail("hover on 'transition 0.5s' in sequence.hal: %r" % got)
+    got = hover_text(walk_path, walk, walk.index("  LeftHip.Zrotation") + 3)
+    want = ("**LeftHip.Zrotation** — joint `LeftHip`, channel `Zrotation`: a rotation, in degrees\n\n"
+            "a positive value moves LeftKnee toward +X (outwards, to the left) at the rest pose")
+    if got != want:
+        fail("hover on LeftHip.Zrotation in walk.hal: %r" % got)
+    name = walk.index("action walk") + len("action ")
+    reply, _ = c.request("textDocument/references", {"textDocument": {"uri": uri_of(walk_path)},
+                                                     "position": position_of(walk, name + 1),
+                                                     "context": {"includeDeclaration": True}})
+
+    def location(path, text, offset):
+        return {"uri": uri_of(path), "range": {"start": position_of(text, offset), "end": position_of(text, offset + 4)}}
+    want = [location(seq_path, seq, m.start(2)) for m in re.finditer(r"^ *(play|then) (walk)\b", seq, re.M)]
+    want += [location(walk_path, walk, m.start(2)) for m in re.finditer(r"^ *(play|then|action) (walk)\b", walk, re.M)]
+    want.sort(key=lambda l: (l["uri"], l["range"]["start"]["line"], l["range"]["start"]["character"]))
+    if reply.get("result") != want or len(want) != 2:
+        fail("references of walk across sequence.hal and walk.hal: %s, expected %s" % (reply.get("result"), want))
+    else:
+        print("references of walk: %d, in sequence.hal and walk.hal" % len(want))
+    for path in (seq_path, walk_path):
+        c.notify("textDocument/didClose", {"textDocument": {"uri": uri_of(path)}})
 
     # 5. formatting equals hal fmt
     formatted = 0

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <set>
@@ -477,6 +478,100 @@ TEST(LspServer, HoverOnAKineteme) {
     EXPECT_TRUE(hover(1, 1).is_null());
 }
 
+TEST(LspServer, HoverOnTimesOutsideAtoms) {
+    Client c;
+    c.initialize();
+    std::string text = "hal 2\nrate 120\naction a\n  duration 2s\n  play b phase 66f speed 0.75 repeat 3\n"
+                       "  then transition 0.4s\n  then hold 30f\n  then b duration 250ms amplitude 1.2 phase 0.5\nend\n";
+    c.open("file:///tmp/times.hal", text);
+    auto hover = [&](const std::string& line_start, const std::string& marker) {
+        std::size_t at = text.find(marker, text.find(line_start));
+        Position p = position_at(text, at);
+        return c.request("textDocument/hover", {{"textDocument", {{"uri", "file:///tmp/times.hal"}}},
+                                                {"position", {{"line", p.line}, {"character", p.character}}}})["result"];
+    };
+    EXPECT_EQ(hover("  duration", "2s")["contents"]["value"], "**2s** — 240 frames, 2 s at rate 120");
+    EXPECT_EQ(hover("  duration", "2s")["range"],
+              json({{"start", {{"line", 3}, {"character", 11}}}, {"end", {{"line", 3}, {"character", 13}}}}));
+    EXPECT_EQ(hover("  play", "66f")["contents"]["value"], "**66f** — 66 frames, 0.55 s at rate 120");
+    EXPECT_EQ(hover("  play", "0.75")["contents"]["value"],
+              "**speed 0.75** — every duration of the part divided by 0.75: it lasts 1.33333 times as long");
+    EXPECT_EQ(hover("  play", "3")["contents"]["value"], "**repeat 3** — the part 3 times");
+    EXPECT_EQ(hover("  then transition", "0.4s")["contents"]["value"], "**0.4s** — 48 frames, 0.4 s at rate 120");
+    EXPECT_EQ(hover("  then hold", "30f")["contents"]["value"], "**30f** — 30 frames, 0.25 s at rate 120");
+    EXPECT_EQ(hover("  then b", "250ms")["contents"]["value"], "**250ms** — 30 frames, 0.25 s at rate 120");
+    EXPECT_EQ(hover("  then b", "1.2")["contents"]["value"], "**amplitude 1.2** — every displacement of the part × 1.2");
+    EXPECT_EQ(hover("  then b", "0.5")["contents"]["value"],
+              "**phase 0.5** — start 0.5 of the way into the part's cycle (a time takes a unit: `phase 66f`)");
+    EXPECT_TRUE(hover("  play", "phase").is_null());  // on the modifier's name
+    EXPECT_TRUE(hover("  then transition", "transition").is_null());
+    // no rate: frames only
+    c.open("file:///tmp/norate.hal", "hal 2\naction a\n  duration 12f\nend\n");
+    EXPECT_EQ(c.request("textDocument/hover", {{"textDocument", {{"uri", "file:///tmp/norate.hal"}}},
+                                               {"position", {{"line", 2}, {"character", 12}}}})["result"]["contents"]["value"],
+              "**12f** — 12 frames");
+}
+
+// A temporary folder of script files, removed at the end.
+struct Folder {
+    std::filesystem::path path;
+    explicit Folder(const std::string& name) : path(std::filesystem::temp_directory_path() / name) {
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~Folder() { std::filesystem::remove_all(path); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path / name, std::ios::binary) << text;
+        return (path / name).string();
+    }
+};
+
+TEST(LspServer, ReferencesAcrossImportingFiles) {
+    // c.hal imports b.hal imports a.hal. a.hal defines step (played by its own
+    // twice) and a local action; b.hal plays step and defines walk;
+    // c.hal plays walk, and defines its own step (not a.hal's: c.hal does not see it).
+    Folder folder("hal_lsp_references_test");
+    const std::string a = "hal 2\nrate 120\naction step\n  J.rx 0 | B 10f +1  G 10f +1  R 10f -1  Y 10f -1\nend\n"
+                          "action twice\n  play step\n  then step\nend\n";
+    const std::string b = "hal 2\nrate 120\nimport \"a.hal\"\naction walk\n  play step\nend\n";
+    const std::string c_text = "hal 2\nrate 120\nimport \"b.hal\"\naction run\n  play walk\n  then walk\nend\n"
+                               "action step\n  K.rx 0 | B 10f +1  G 10f +1\nend\naction other\n  play step\nend\n";
+    std::string a_uri = uri_of_path(folder.write("a.hal", a)), b_uri = uri_of_path(folder.write("b.hal", b)),
+                c_uri = uri_of_path(folder.write("c.hal", c_text));
+    Client c;
+    c.initialize();
+    c.open(a_uri, a);  // b.hal is not open: read from disk through c.hal's imports
+    c.open(c_uri, c_text);
+    std::vector<json> published = c.received();
+    for (const std::string& uri : {a_uri, c_uri}) {
+        std::optional<json> d = Client::diagnostics_for(published, uri);
+        ASSERT_TRUE(d && (*d)["diagnostics"].empty()) << uri << ": " << (d ? d->dump() : "none");
+    }
+    auto references = [&](const std::string& uri, std::uint32_t line, std::uint32_t character, bool declaration) {
+        return c.request("textDocument/references", {{"textDocument", {{"uri", uri}}},
+                                                     {"position", {{"line", line}, {"character", character}}},
+                                                     {"context", {{"includeDeclaration", declaration}}}})["result"];
+    };
+    auto at = [](const std::string& uri, std::uint32_t line, std::uint32_t character, std::uint32_t length) {
+        return json({{"uri", uri},
+                     {"range", {{"start", {{"line", line}, {"character", character}}},
+                                {"end", {{"line", line}, {"character", character + length}}}}}});
+    };
+    // on a.hal's "action step": its own plays and b.hal's, never c.hal's own step
+    json want = json::array({at(a_uri, 2, 7, 4), at(a_uri, 6, 7, 4), at(a_uri, 7, 7, 4), at(b_uri, 4, 7, 4)});
+    EXPECT_EQ(references(a_uri, 2, 8, true), want);
+    want.erase(0);
+    EXPECT_EQ(references(a_uri, 6, 8, false), want);  // from a play, without the declaration
+    // on c.hal's "play walk": its two plays and b.hal's action line
+    EXPECT_EQ(references(c_uri, 4, 8, true),
+              json::array({at(b_uri, 3, 7, 4), at(c_uri, 4, 7, 4), at(c_uri, 5, 7, 4)}));
+    // c.hal's own step: its action line and its play
+    EXPECT_EQ(references(c_uri, 11, 8, true), json::array({at(c_uri, 7, 7, 4), at(c_uri, 11, 7, 4)}));
+    // c.hal closed: a.hal alone knows of no importer
+    c.notify("textDocument/didClose", {{"textDocument", {{"uri", c_uri}}}});
+    EXPECT_EQ(references(a_uri, 2, 8, true), json::array({at(a_uri, 2, 7, 4), at(a_uri, 6, 7, 4), at(a_uri, 7, 7, 4)}));
+}
+
 TEST(LspServer, SymbolsDefinitionsReferences) {
     Client c;
     c.initialize();
@@ -547,10 +642,9 @@ TEST(LspHover, WhatAPositiveValueDoesByForwardKinematics) {
     std::string why;
     std::optional<runtime::Skeleton> s = cli::load_skeleton(std::string(HAL_EXAMPLES_DIR) + "/skeletons/humanoid.bvh", why);
     ASSERT_TRUE(s) << why;
-    EXPECT_EQ(limb_motion(*s, "LeftHip", "Xrotation"),
-              "a positive value moves LeftKnee toward −Z (at the rest pose, in the skeleton's axes)");
+    EXPECT_EQ(limb_motion(*s, "LeftHip", "Xrotation"), "a positive value moves LeftKnee toward −Z (backwards) at the rest pose");
     EXPECT_EQ(limb_motion(*s, "LeftHip", "Zrotation"),
-              "a positive value moves LeftKnee toward +X (at the rest pose, in the skeleton's axes)");
+              "a positive value moves LeftKnee toward +X (outwards, to the left) at the rest pose");
     EXPECT_EQ(limb_motion(*s, "LeftHip", "Yrotation"), "a positive value turns LeftHip's bone about itself");
     EXPECT_EQ(limb_motion(*s, "Hips", "Xposition"), "a positive value moves Hips toward +X");
     EXPECT_EQ(limb_motion(*s, "LeftHip", "Xposition"), "");  // not one of its channels
@@ -566,7 +660,7 @@ TEST(LspHover, WhatAPositiveValueDoesByForwardKinematics) {
                                               {"position", {{"line", at.line}, {"character", at.character}}}})["result"];
     EXPECT_EQ(h["contents"]["value"],
               "**LeftHip.Zrotation** — joint `LeftHip`, channel `Zrotation`: a rotation, in degrees\n\n"
-              "a positive value moves LeftKnee toward +X (at the rest pose, in the skeleton's axes)");
+              "a positive value moves LeftKnee toward +X (outwards, to the left) at the rest pose");
 }
 
 TEST(LspServer, ShutdownThenExit) {
