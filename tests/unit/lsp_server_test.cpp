@@ -598,12 +598,15 @@ TEST(LspServer, SymbolsDefinitionsReferences) {
     ASSERT_EQ(on_import.size(), 1u);
     EXPECT_EQ(on_import[0]["uri"], example_uri("jump.hal"));
     EXPECT_EQ(on_import[0]["range"]["start"], json({{"line", 0}, {"character", 0}}));
-    // references: sequence.hal plays walk once, and does not define it
+    // references: sequence.hal plays walk once; with the declaration, walk.hal's action line
     where["context"] = {{"includeDeclaration", true}};
     json refs = c.request("textDocument/references", where)["result"];
-    ASSERT_EQ(refs.size(), 1u);
+    ASSERT_EQ(refs.size(), 2u);
     Position name = position_at(text, play + 5);
+    EXPECT_EQ(refs[0]["uri"], uri);
     EXPECT_EQ(refs[0]["range"]["start"], json({{"line", name.line}, {"character", name.character}}));
+    EXPECT_EQ(refs[1]["uri"], example_uri("walk.hal"));
+    EXPECT_EQ(refs[1]["range"], def[0]["range"]);
     // symbols: every action, with its tracks
     json symbols = c.request("textDocument/documentSymbol", {{"textDocument", {{"uri", uri}}}})["result"];
     std::size_t actions = 0;
