@@ -15,7 +15,9 @@
 # (replayed by ctest in every build once it is fixed) and the script exits 1.
 # At the end it prints the executions, the edges covered (libFuzzer's cov:)
 # and the time. HAL_FUZZ_SKIP_BUILD=1 runs the target as built (while another
-# build of the folder is running).
+# build of the folder is running). HAL_FUZZ_TIMEOUT=S sets libFuzzer's
+# -timeout (default 1 s): it is wall time, so a loaded machine can trip it on
+# a cheap input; the CI smoke run uses 5.
 set -eu
 if [ $# -ne 2 ]; then
   echo "usage: tools/fuzz.sh TARGET SECONDS   (TARGET: notation bvh asf amc mot halb synth)" >&2
@@ -81,7 +83,8 @@ rm -rf "$artifacts"
 mkdir -p "$artifacts"
 log=$build/fuzz-$target.log
 status=0
-nice -n 15 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -max_len=$max_len \
+timeout=${HAL_FUZZ_TIMEOUT:-1}
+nice -n 15 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len=$max_len \
      -print_final_stats=1 -artifact_prefix="$artifacts/" $dict "$build/corpus/$target" "$seeds" > "$log" 2>&1 || status=$?
 
 kept=0
