@@ -29,16 +29,23 @@ std::vector<double> sine(int periods, double sign = 1) {
     return x;
 }
 
-TEST(ViewInvariance, KnownFractionsOfAStateMatrix) {
+// Four views, five instants (four-state), measured. Columns are instants:
+// 3 of 4 agree; all differ; 2 and 2; 2 of the 3 views with a state agree
+// (the fourth has none); no view has a state.
+Cvi measured_four_by_five() {
     Cvi c;
     c.system = StateSystem::four;
     c.views = 4;
     c.frames = 5;
-    // columns are instants: 3 of 4 agree; all differ; 2 and 2; 2 of 3 counted; none counted
     const std::int8_t n = no_state;
     std::vector<std::vector<std::int8_t>> rows = {{0, 0, 0, 2, n}, {0, 1, 0, 2, n}, {0, 2, 1, 1, n}, {1, 3, 1, n, n}};
     for (const auto& r : rows) c.states.insert(c.states.end(), r.begin(), r.end());
     measure_invariance(c);
+    return c;
+}
+
+TEST(ViewInvariance, KnownFractionsOfAStateMatrix) {
+    Cvi c = measured_four_by_five();
     EXPECT_EQ(c.invariance[0], 0.75);
     EXPECT_EQ(c.invariance[1], 0.25);
     EXPECT_EQ(c.invariance[2], 0.5);
@@ -49,15 +56,7 @@ TEST(ViewInvariance, KnownFractionsOfAStateMatrix) {
 }
 
 TEST(ViewInvariance, AllViewsCountedAViewWithoutStateDisagrees) {
-    Cvi c;
-    c.system = StateSystem::four;
-    c.views = 4;
-    c.frames = 5;
-    // as above: 3 of 4 agree; all differ; 2 and 2; 2 of 3 with a state (of 4 views); none with a state
-    const std::int8_t n = no_state;
-    std::vector<std::vector<std::int8_t>> rows = {{0, 0, 0, 2, n}, {0, 1, 0, 2, n}, {0, 2, 1, 1, n}, {1, 3, 1, n, n}};
-    for (const auto& r : rows) c.states.insert(c.states.end(), r.begin(), r.end());
-    measure_invariance(c);
+    Cvi c = measured_four_by_five();
     EXPECT_EQ(c.invariance_all_views, (std::vector<double>{0.75, 0.25, 0.5, 0.5, 0}));
     EXPECT_DOUBLE_EQ(c.mean_invariance_all_views, (0.75 + 0.25 + 0.5 + 0.5 + 0) / 5);  // every instant counted
     EXPECT_EQ(c.invariance[3], 2.0 / 3);  // the other reading: the view without a state left out
