@@ -227,7 +227,7 @@ private:
         }
         durations_agree(timed);
         if (result.frames && !timed.empty()) stated_duration_agrees(*result.frames, result.duration_span, timed);
-        if (!any_track && !any_play && a.unparsed_lines == 0)
+        if (!any_track && !any_play && !stated && a.unparsed_lines == 0)  // a duration alone is a rest
             diag_.error("E019", span(a.open.name), fmt::format("action '{}' has no tracks", a.open.name));
         out_.actions.push_back(std::move(result));
     }

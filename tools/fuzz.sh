@@ -1,6 +1,10 @@
 #!/bin/sh
 # tools/fuzz.sh TARGET SECONDS: one libFuzzer campaign of a fuzz target
 # (fuzz/TARGET.cpp; notation bvh asf amc mot halb synth; docs/fuzzing.md).
+# tools/fuzz.sh TARGET --runs N: a reproducible run instead (the CI smoke
+# run): N executions with the fixed seed 1, from the seeds alone (a fresh
+# corpus folder, build-fuzz/smoke-corpus/TARGET, nothing kept), so that the
+# same commit finds the same inputs on every machine.
 #
 # Configures and builds the fuzz build folder when needed (clang, HAL_FUZZ=ON:
 # every library with -fsanitize=fuzzer-no-link,address,undefined; the folder
@@ -19,11 +23,21 @@
 # -timeout (default 1 s): it is wall time, so a loaded machine can trip it on
 # a cheap input; the CI smoke run uses 5.
 set -eu
-if [ $# -ne 2 ]; then
-  echo "usage: tools/fuzz.sh TARGET SECONDS   (TARGET: notation bvh asf amc mot halb synth)" >&2
+usage() {
+  echo "usage: tools/fuzz.sh TARGET SECONDS | tools/fuzz.sh TARGET --runs N   (TARGET: notation bvh asf amc mot halb synth)" >&2
   exit 2
+}
+runs=
+if [ $# -eq 3 ] && [ "$2" = --runs ]; then
+  target=$1 runs=$3
+elif [ $# -eq 2 ]; then
+  target=$1 seconds=$2
+else
+  usage
 fi
-target=$1 seconds=$2
+case ${runs:-${seconds:-}} in
+  ''|*[!0-9]*) usage ;;
+esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 case " notation bvh asf amc mot halb synth " in
   *" $target "*) ;;
@@ -84,8 +98,21 @@ mkdir -p "$artifacts"
 log=$build/fuzz-$target.log
 status=0
 timeout=${HAL_FUZZ_TIMEOUT:-1}
-nice -n 15 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len=$max_len \
-     -print_final_stats=1 -artifact_prefix="$artifacts/" $dict "$build/corpus/$target" "$seeds" > "$log" 2>&1 || status=$?
+if [ -n "$runs" ]; then
+  corpus=$build/smoke-corpus/$target
+  rm -rf "$corpus"
+  mkdir -p "$corpus"
+  length="-runs=$runs -seed=1"
+  budget="$runs runs"
+else
+  corpus=$build/corpus/$target
+  length="-max_total_time=$seconds"
+  budget="$seconds s"
+fi
+start=$(date +%s)
+nice -n 15 "$build/fuzz/fuzz_$target" $length -timeout="$timeout" -rss_limit_mb=2048 -max_len=$max_len \
+     -print_final_stats=1 -artifact_prefix="$artifacts/" $dict "$corpus" "$seeds" > "$log" 2>&1 || status=$?
+elapsed=$(( $(date +%s) - start ))
 
 kept=0
 for f in "$artifacts"/*; do
@@ -98,7 +125,7 @@ done
 executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
 edges=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | sed 's/cov: //')
 features=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | sed 's/ft: //')
-echo "$target: ${executions:-?} executions, cov: ${edges:-?} edges, ft: ${features:-?}, ${seconds} s, $kept new crash/timeout/oom/leak inputs (log: $log)"
+echo "$target: ${executions:-?} executions ($budget), cov: ${edges:-?} edges, ft: ${features:-?}, ${elapsed} s, $kept new crash/timeout/oom/leak inputs (log: $log)"
 if [ "$kept" -gt 0 ] || [ "$status" -ne 0 ]; then
   grep -m1 -A12 'ERROR\|fuzz contract broken\|==[0-9]*==' "$log" >&2 || tail -20 "$log" >&2
   exit 1
