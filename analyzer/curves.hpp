@@ -66,6 +66,21 @@ struct LegJoints {
 };
 std::vector<LegJoints> leg_joints(const runtime::Skeleton& skeleton);
 
+// The hip flexion that marks a gait cycle when none is named, as --dof names
+// it ("lfemur.rx"): of the left leg's hip (leg_joints; the left one by
+// runtime::body_axes, else the first leg), the rotation channel whose axis at
+// the rest pose is nearest the body's left–right axis (body_axes' left, else
+// the line between the two hips). CMU's ASF gives lfemur.rx, its daz BVHs
+// lThigh.Xrotation. Empty, with `error` set, when the skeleton has no legs
+// ("no legs found from the skeleton's shape"), a single leg and no body
+// axes, or a hip without rotation channels. The --dof group `hip-flexion`.
+std::string hip_flexion_dof(const runtime::Skeleton& skeleton, std::string& error);
+
+// The one DOF a selection names, as JOINT.CHANNEL in the skeleton's spelling
+// ("lfemur.rx" for "hip-flexion" or "LFEMUR.RX" on CMU's ASF). Empty, with
+// `error` set, when it names none or several ("'lfemur' selects 3 DOFs, not one").
+std::string one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error);
+
 // The curves of `dofs` over the clip, in the order given: rotations unwrapped
 // frame to frame (runtime::unwrap_rotations: each value moved by whole turns
 // to be within 180° of the previous frame's), translations as stored.

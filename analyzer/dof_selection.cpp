@@ -25,16 +25,19 @@
 
 #include "analyzer/curves.hpp"
 #include "diagnostics/closest_name.hpp"
+#include "runtime/body_axes.hpp"
 #include "runtime/forward_kinematics.hpp"
+#include "runtime/mirror.hpp"
 
 namespace hal::analyzer {
 namespace {
 
-constexpr std::array<DofGroup, 4> groups = {{
+constexpr std::array<DofGroup, 5> groups = {{
     {"all", "every degree of freedom"},
     {"rotations", "the rotation channels only"},
     {"lower-body", "the root, the pelvis and the legs (decided from the skeleton's shape, not its names)"},
     {"upper-body", "every joint not in lower-body: spine, neck, head, arms"},
+    {"hip-flexion", "the left hip's flexion, one DOF (from the shape: CMU lfemur.rx, daz BVH lThigh.Xrotation)"},
 }};
 
 using Children = std::vector<std::vector<int>>;
@@ -126,6 +129,46 @@ std::vector<LegJoints> leg_joints(const runtime::Skeleton& skeleton) {
     return out;
 }
 
+std::string hip_flexion_dof(const runtime::Skeleton& skeleton, std::string& error) {
+    error.clear();
+    const std::vector<LegJoints> legs = leg_joints(skeleton);
+    if (legs.empty()) {
+        error = "no legs found from the skeleton's shape";
+        return "";
+    }
+    runtime::Pose rest;
+    const std::vector<double> frame = runtime::rest_frame(skeleton);
+    runtime::ForwardKinematics(skeleton).pose(frame.data(), rest);
+    auto at = [&](const LegJoints& leg) { return rest.joints[static_cast<std::size_t>(leg.hip)]; };
+    const std::optional<runtime::BodyAxes> body = runtime::body_axes(skeleton);
+    const LegJoints* leg = &legs.front();
+    Eigen::Vector3d lateral;
+    if (body) {
+        lateral = body->left;
+        for (const LegJoints& l : legs)
+            if (body->left.dot(at(l)) > body->left.dot(at(*leg))) leg = &l;
+    } else if (legs.size() >= 2 && (at(legs[0]) - at(legs[1])).norm() > 0) {
+        lateral = (at(legs[0]) - at(legs[1])).normalized();
+    } else {
+        error = "the body's left-right axis is not found from the skeleton";
+        return "";
+    }
+    const runtime::Joint& hip = skeleton.joints[static_cast<std::size_t>(leg->hip)];
+    std::optional<runtime::ChannelType> best;
+    double best_alignment = -1;
+    for (runtime::ChannelType type : hip.channels) {
+        if (!runtime::is_rotation(type)) continue;
+        const Eigen::Vector3d axis = hip.pre * Eigen::Vector3d::Unit(static_cast<int>(runtime::axis_of(type)));
+        const double alignment = std::abs(axis.dot(lateral));  // at the rest pose a joint's frame is pre's
+        if (alignment > best_alignment) best = type, best_alignment = alignment;
+    }
+    if (!best) {
+        error = fmt::format("hip '{}' has no rotation channel", hip.name);
+        return "";
+    }
+    return fmt::format("{}.{}", hip.name, skeleton.channel_name(*best));
+}
+
 namespace {
 
 std::string_view trimmed(std::string_view s) {
@@ -163,6 +206,11 @@ bool select_item(Selection& s, std::string_view item, std::string& error) {
     auto of_joint = [&](int j) { return [&s, j](const Dof& d) { return s.joint_of[d.column] == j; }; };
     if (item == "all") return choose([](const Dof&) { return true; });
     if (item == "rotations") return choose([](const Dof& d) { return d.kind == checked::ChannelKind::rotation; });
+    if (item == "hip-flexion") {
+        std::string dof = hip_flexion_dof(s.skeleton, error);
+        if (dof.empty()) error = "hip-flexion: " + error;
+        return !dof.empty() && select_item(s, dof, error);
+    }
     if (item == "lower-body" || item == "upper-body") {
         std::vector<bool> lower = lower_body(s.skeleton);
         bool want = item == "lower-body";
@@ -229,6 +277,20 @@ std::optional<std::vector<Dof>> select_dofs(const runtime::Skeleton& skeleton, s
     for (const Dof& d : s.dofs)
         if (s.chosen[d.column]) result.push_back(d);
     return result;
+}
+
+}  // namespace hal::analyzer
+
+namespace hal::analyzer {
+
+std::string one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error) {
+    std::optional<std::vector<Dof>> dofs = select_dofs(skeleton, selection, error);
+    if (!dofs) return "";
+    if (dofs->size() != 1) {
+        error = fmt::format("'{}' selects {} DOFs, not one", selection, dofs->size());
+        return "";
+    }
+    return fmt::format("{}.{}", dofs->front().joint, dofs->front().channel_name);
 }
 
 }  // namespace hal::analyzer

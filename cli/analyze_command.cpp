@@ -436,8 +436,9 @@ void add_analyze_command(CLI::App& app, int& status) {
         "A periodic capture (a walk) as one cycle and its repetition: 'play lead_in', 'then cycle repeat N',\n"
         "'then tail', cycles whose words differ written out (notation 2; 'hal expand' gives the flat script)");
     sub->add_option("--cycle-dof", options->cycle_options.cycle_dof,
-                    "With --cycles: the DOF whose minima part the cycles (default: lfemur.rx, CMU's left hip,\n"
-                    "whose minima are its flexion maxima; in the CMU BVH conversions lThigh.Xrotation)")
+                    "With --cycles: the DOF whose minima part the cycles (default: hip-flexion, the left hip's flexion\n"
+                    "found from the skeleton: lfemur.rx for CMU's ASF, whose minima are its flexion maxima;\n"
+                    "lThigh.Xrotation in its daz BVHs)")
         ->type_name("DOF")
         ->needs(cycles);
     sub->footer(

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct TableCommandOptions {
     std::vector<std::string> inputs;
-    std::string list, table, figure, dofs = "all", cycle_dof = "lfemur.rx";  // figure: -o
+    std::string list, table, figure, dofs = "all", cycle_dof = "hip-flexion";  // figure: -o
     bool whole = false;
     std::size_t skip = 0;  // frames dropped at the start of every input
     LoadOptions load;
@@ -209,7 +209,8 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
         ->type_name("FILE");
     sub->add_option("--asf", o.load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")->type_name("FILE");
     sub->add_option("--dof", o.dofs, "The DOFs compared, as for hal analyze (default: all)")->type_name("SELECTION");
-    sub->add_option("--cycle-dof", o.cycle_dof, "The curve whose extrema mark the gait cycle (default: lfemur.rx)")
+    sub->add_option("--cycle-dof", o.cycle_dof, "The curve whose extrema mark the gait cycle (default: hip-flexion, the left hip's flexion\n"
+                    "found from the skeleton: lfemur.rx for CMU's ASF, lThigh.Xrotation for its daz BVHs)")
         ->type_name("JOINT.CHANNEL");
     sub->add_flag("--whole", o.whole, "Compare whole clips, not one gait cycle each (actions without a cycle)");
     sub->add_option("--shortest-cycle", o.cycle.shortest, fmt::format("Shortest cycle searched, seconds (default: {:g})",

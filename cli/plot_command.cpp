@@ -235,7 +235,7 @@ void add_plot_command(CLI::App& app, int& status) {
     sub->add_option("--track", options->tracks,
                     "The tracks to plot, one panel each, as 'hal analyze --dof' names them: JOINT.CHANNEL\n"
                     "(LeftKnee.Xrotation, rtibia.rx), a joint (all its channels), a group (lower-body, upper-body,\n"
-                    "rotations, all); several names, or comma-separated ones, or --track again")
+                    "rotations, all, hip-flexion); several names, or comma-separated ones, or --track again")
         ->required()
         ->type_name("NAME");
     sub->add_option("-o,--output", options->output, "The figure: a .svg or .png file")->required()->type_name("FIG");

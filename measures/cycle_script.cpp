@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analyzer/curves.hpp"
 #include "compose/expand.hpp"
 #include "compose/part.hpp"
 #include "compose/program.hpp"
@@ -36,7 +37,12 @@ std::optional<Cycles> cycles_of(const runtime::Motion& motion, const checked::Sc
     problem = CyclesProblem::none;
     GaitCycleOptions c = options.cycle;
     c.lowpass = analysis_options.lowpass;
-    std::optional<GaitCycle> gait = find_gait_cycle(motion, options.cycle_dof, c, error);
+    const std::string dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);  // as the skeleton spells it
+    if (dof.empty()) {
+        problem = CyclesProblem::dof;
+        return std::nullopt;
+    }
+    std::optional<GaitCycle> gait = find_gait_cycle(motion, dof, c, error);
     if (!gait) {
         if (!error.empty()) {
             problem = CyclesProblem::dof;
@@ -47,13 +53,13 @@ std::optional<Cycles> cycles_of(const runtime::Motion& motion, const checked::Sc
         problem = CyclesProblem::no_cycles;
         error = fmt::format("no cycle found on {}: its curve has no period between {:g} and {:g} s, or no two "
                             "successive minima a period apart",
-                            options.cycle_dof, c.shortest, c.longest);
+                            dof, c.shortest, c.longest);
         return std::nullopt;
     }
     if (gait->events.size() < 3) {
         problem = CyclesProblem::no_cycles;
         error = fmt::format("{} minima of {}: a repetition needs two cycles, three minima",
-                            gait->events.size(), options.cycle_dof);
+                            gait->events.size(), dof);
         return std::nullopt;
     }
     std::vector<double> boundaries(gait->events.begin(), gait->events.end());
@@ -63,7 +69,7 @@ std::optional<Cycles> cycles_of(const runtime::Motion& motion, const checked::Sc
     std::optional<compose::CycleScript> cycles = compose::cycle_script(analysis, boundaries, o, why);
     if (!cycles) {
         problem = CyclesProblem::no_cycles;
-        error = fmt::format("{} (cycles between the {} minima of {})", why, gait->events.size(), options.cycle_dof);
+        error = fmt::format("{} (cycles between the {} minima of {})", why, gait->events.size(), dof);
         return std::nullopt;
     }
     Cycles out{std::move(*gait), std::move(*cycles), {}, {}};
@@ -72,7 +78,7 @@ std::optional<Cycles> cycles_of(const runtime::Motion& motion, const checked::Sc
     out.cycles.script.meta.emplace_back(
         "cycles", fmt::format("{} cycles between the minima of {} (frames {}): {} played as the representative, {} "
                               "written out; {} of {} DOFs cyclic, the others flat",
-                              out.cycles.cycles, options.cycle_dof, frames_list, out.cycles.regular,
+                              out.cycles.cycles, dof, frames_list, out.cycles.regular,
                               out.cycles.differing.size(), out.cycles.cyclic_dofs(), out.cycles.dofs.size()));
     out.text = write_script(out.cycles.script);
     std::string problems;

@@ -19,7 +19,7 @@
 namespace hal::measures {
 
 struct CyclesOptions {
-    std::string cycle_dof = "lfemur.rx";  // named as --dof names it; CMU's left hip flexion
+    std::string cycle_dof = "hip-flexion";  // named as --dof names it (CMU: lfemur.rx)
     GaitCycleOptions cycle;               // its lowpass is replaced by the analysis's
     compose::CycleOptions compose;        // its decimals are replaced by the analysis's
 };

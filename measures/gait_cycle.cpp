@@ -133,9 +133,11 @@ std::optional<PerformanceDescription> describe(const runtime::Motion& motion, st
     if (!options.cycle_dof.empty()) {
         GaitCycleOptions c = options.cycle;
         c.lowpass = options.analysis.lowpass;
-        p.cycle = find_gait_cycle(motion, options.cycle_dof, c, error);
+        const std::string dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);
+        if (dof.empty()) return std::nullopt;
+        p.cycle = find_gait_cycle(motion, dof, c, error);
         if (!p.cycle) {
-            if (error.empty()) error = "no gait cycle found on " + options.cycle_dof;
+            if (error.empty()) error = "no gait cycle found on " + dof;
             return std::nullopt;
         }
     }

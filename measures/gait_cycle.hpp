@@ -118,7 +118,7 @@ CycleCut cycle_cut(const checked::Track& track, std::size_t begin, std::size_t e
 struct DescribeOptions {
     analyzer::AnalyzeOptions analysis;    // the analyzer's defaults
     std::string dofs = "all";             // a --dof selection (analyzer::select_dofs)
-    std::string cycle_dof = "lfemur.rx";  // the curve giving the cycle; empty: no cycle, the whole clip
+    std::string cycle_dof = "hip-flexion";  // the curve giving the cycle (--dof); empty: no cycle, the whole clip
     GaitCycleOptions cycle;               // its event (CMU hips flex negative: minimum) and lags; its
                                           // lowpass is replaced by analysis.lowpass
     CutRule cut = CutRule::own_extrema;

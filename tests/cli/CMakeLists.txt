@@ -382,7 +382,7 @@ function(hal_analyze_steps name)
 endfunction()
 
 hal_cli_test(analyze_help ARGS analyze --help STATUS 0
-  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--hold-speed DEG/S +A DOF slower than this for at least --min-atom is at rest: a hold, H \\(notation 2\\).*0: no holds, a notation 1 script \\(default: 1\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
+  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*  hip-flexion .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--hold-speed DEG/S +A DOF slower than this for at least --min-atom is at rest: a hold, H \\(notation 2\\).*0: no holds, a notation 1 script \\(default: 1\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
 hal_cli_test(analyze_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*analyze")
 hal_cli_test(analyze_bvh_stdout ARGS analyze ${swing} STATUS 0 STDERR "^$"
   STDOUT "^hal 1\nrate 120\nskeleton \"[^\"]*tests/cli/captures/swing.bvh\"\nmeta source \"${swing}\"\n.*\naction swing\n  Hips\\.Xposition .*\n  LeftKnee\\.Xrotation [^\n]*\\| [BGRY] .*\nend\n$")
@@ -477,21 +477,23 @@ hal_analyze_steps(analyze_jobs_same_bytes MODE jobs INPUTS ${swing} ${captures}/
 # hal analyze --cycles: one cycle and its repetition (tests/cli/cycles: captures written by make_walk.py)
 set(cycles ${CMAKE_CURRENT_SOURCE_DIR}/cycles)
 hal_cli_test(analyze_cycles_help ARGS analyze --help STATUS 0
-  STDOUT "--cycles +A periodic capture \\(a walk\\) as one cycle and its repetition.*--cycle-dof DOF.*default: lfemur\\.rx.*--cycles needs at least two cycles")
-hal_cli_test(analyze_cycles ARGS analyze ${cycles}/walk.amc --cycles STATUS 0 STDERR "^$"
+  STDOUT "--cycles +A periodic capture \\(a walk\\) as one cycle and its repetition.*--cycle-dof DOF.*default: hip-flexion.*--cycles needs at least two cycles")
+hal_cli_test(analyze_cycles ARGS analyze ${cycles}/walk.amc --cycles --cycle-dof lfemur.rx STATUS 0 STDERR "^$"
   STDOUT "^hal 2\nrate 120\nskeleton \"[^\"]*tests/cli/cycles/walk\\.asf\"\nmeta source [^\n]*\nmeta analysis [^\n]*\nmeta cycles \"4 cycles between the minima of lfemur\\.rx \\(frames 30 150 270 390 510\\): 4 played as the representative, 0 written out; 4 of 10 DOFs cyclic, the others flat\"\n\naction walk\n  play lead_in\n  then cycle repeat 4\n  then tail\n  root\\.tx +=[^\n]*\n  root\\.tz +0 \\| B 599f [^\n]*\n.*\nend\n\naction lead_in\n  root\\.ty .*\nend\n\naction cycle\n  root\\.ty .*\n  lfemur\\.rx +-30 \\| B 30f +\\+25  G 30f +\\+25  R 30f +-25  Y 30f +-25\n.*\nend\n\naction tail\n.*\nend\n$")
-hal_analyze_steps(analyze_cycles_check_and_expand MODE expand INPUTS ${cycles}/walk.amc OUTPUT walk.hal EXTRA --cycles)
+hal_analyze_steps(analyze_cycles_check_and_expand MODE expand INPUTS ${cycles}/walk.amc OUTPUT walk.hal EXTRA --cycles
+  --cycle-dof lfemur.rx)
 hal_cli_test(analyze_cycles_other_dof ARGS analyze ${cycles}/walk.amc --cycles --cycle-dof lfemur.ry STATUS 0
   STDOUT "\nmeta cycles \"4 cycles between the minima of lfemur\\.ry \\(frames 71 191 311 431 551\\): ")
-hal_cli_test(analyze_cycles_one_cycle ARGS analyze ${cycles}/short.amc --cycles -o short.hal STATUS 1 STDOUT "^$"
+hal_cli_test(analyze_cycles_one_cycle ARGS analyze ${cycles}/short.amc --cycles --cycle-dof lfemur.rx -o short.hal STATUS 1 STDOUT "^$"
   STDERR "^hal: error: '[^']*short\\.amc': 2 minima of lfemur\\.rx: a repetition needs two cycles, three minima\n$"
   ABSENT short.hal)
 hal_cli_test(analyze_cycles_no_hip ARGS analyze ${swing} --cycles -o swing.hal STATUS 2 STDOUT "^$"
-  STDERR "^hal: error: --cycle-dof: unknown joint 'lfemur' \\(name the DOF whose minima part the cycles, e\\.g\\. lThigh\\.Xrotation\\)\n$"
+  STDERR "^hal: error: --cycle-dof: hip-flexion: no legs found from the skeleton's shape \\(name the DOF whose minima part the cycles, e\\.g\\. lThigh\\.Xrotation\\)\n$"
   ABSENT swing.hal)
 hal_cli_test(analyze_cycle_dof_needs_cycles ARGS analyze ${cycles}/walk.amc --cycle-dof lfemur.ry STATUS 2
   STDOUT "^$" STDERR "--cycle-dof requires --cycles")
-hal_cli_test(analyze_cycles_batch ARGS analyze ${cycles}/walk.amc ${cycles}/short.amc --cycles -o out -q STATUS 1
+hal_cli_test(analyze_cycles_batch ARGS analyze ${cycles}/walk.amc ${cycles}/short.amc --cycles --cycle-dof lfemur.rx -o out -q
+  STATUS 1
   STDERR "^files      2 \\(1 succeeded, 1 failed\\).*failed \\(1 of 1\\): [^\n]*short\\.amc\nhal: error: [^\n]*2 minima of lfemur\\.rx"
   EXISTS out/walk.hal ABSENT out/short.hal)
 
@@ -512,6 +514,13 @@ if(EXISTS ${HAL_MOCAP_DIR}/MANIFEST.tsv)
     STDERR "^hal: error: unknown joint 'lshin' \\(did you mean 'lShin'\\?\\)\n$" ABSENT shin.svg)
   hal_cli_test(measure_views_corpus_joint_guess ARGS measure views ${bvh_08_01} --joints lShin,rshin STATUS 2 STDOUT "^$"
     STDERR "^hal: error: unknown joint 'rshin' \\(did you mean 'rShin'\\?\\)\n$")
+  # the gait cycle's default curve (hip-flexion) is found from the skeleton: lThigh.Xrotation in the daz BVHs
+  hal_cli_test(measure_reproducibility_corpus_bvh ARGS measure reproducibility ${bvh_08_01}
+    ${HAL_MOCAP_DIR}/cmu-bvh/daz-friendly/08/08_04.bvh --skip 1 --dof lThigh.Xrotation STATUS 0 STDERR "^$"
+    STDOUT "^2 performers: 08_01, 08_04\n\n[^\n]*\n[^\n]*\n\\| lThigh\\.Xrotation \\| [BGRY]+ \\| [12] of 2 \\| ")
+  hal_cli_test(analyze_cycles_corpus_bvh ARGS analyze ${bvh_08_01} --cycles -o 08_01.hal STATUS 1 STDOUT "^$"
+    STDERR "^hal: error: '[^']*08_01\\.bvh': 2 minima of lThigh\\.Xrotation: a repetition needs two cycles, three minima\n$"
+    ABSENT 08_01.hal)
   hal_cli_test(info_corpus_amc ARGS info ${HAL_MOCAP_DIR}/cmu-amc/16/16_01.amc STATUS 0
     STDOUT "joints    31\nchannels  62\nframes    322\nrate      120 fps \\(AMC stores no rate: 120 assumed, --rate sets it\\)")
 else()
@@ -634,7 +643,7 @@ hal_cli_test(measure_reproducibility_identical ARGS measure reproducibility ${ca
   --whole -o rep.svg STATUS 0 EXISTS rep.svg
   STDOUT "^2 performers: swing, swing\n.*\n\\| LeftKnee\\.Xrotation \\| GRYBGRYB \\| 2 of 2 \\| 1\\.000 \\| BGRYBGRY \\(2 of 2\\) \\| 1\\.000 \\|  \\|\n")
 hal_cli_test(measure_reproducibility_no_cycle_dof ARGS measure reproducibility ${captures}/swing.bvh STATUS 1
-  STDERR "^hal: error: swing: unknown joint 'lfemur'\n$")
+  STDERR "^hal: error: swing: hip-flexion: no legs found from the skeleton's shape\n$")
 hal_cli_test(measure_reproducibility_nothing ARGS measure reproducibility STATUS 2
   STDERR "^hal: error: no performance to compare: give captures or --list\n$")
 hal_cli_test(measure_reproducibility_bad_figure ARGS measure reproducibility ${captures}/swing.bvh --whole -o rep.jpg

@@ -224,7 +224,7 @@ TEST(DofSelection, GroupsInHelpOrder) {
         listed.emplace_back(g.name);
         EXPECT_FALSE(g.description.empty()) << g.name;
     }
-    EXPECT_EQ(listed, (std::vector<std::string>{"all", "rotations", "lower-body", "upper-body"}));
+    EXPECT_EQ(listed, (std::vector<std::string>{"all", "rotations", "lower-body", "upper-body", "hip-flexion"}));
 }
 
 TEST(DofSelection, AllAndRotations) {
@@ -472,6 +472,42 @@ TEST(DofCorpus, LegJointsOfCmuAsfAndBvh) {
               (std::vector<std::string>{"lfemur", "ltibia", "lfoot", "rfemur", "rtibia", "rfoot"}));
     EXPECT_EQ(leg_names(corpus_skeleton("cmu-bvh/daz-friendly/02/02_03.bvh")),
               (std::vector<std::string>{"rThigh", "rShin", "rFoot", "lThigh", "lShin", "lFoot"}));
+}
+
+// ---- hip_flexion_dof: the gait cycle's default curve (the --dof group hip-flexion)
+
+TEST(HipFlexion, TheLeftHipsChannelAboutTheLeftRightAxis) {
+    std::string error;
+    EXPECT_EQ(hip_flexion_dof(biped(), error), "LeftUpLeg.Xrotation");
+    EXPECT_EQ(error, "");
+    // lying along X: the left–right axis is Y (the line between the hips)
+    EXPECT_EQ(hip_flexion_dof(biped(true), error), "LeftUpLeg.Yrotation");
+    EXPECT_EQ(error, "");
+    std::optional<std::vector<Dof>> dofs = select_dofs(biped(), "hip-flexion", error);
+    ASSERT_TRUE(dofs) << error;
+    ASSERT_EQ(dofs->size(), 1u);
+    EXPECT_EQ((*dofs)[0].joint, "LeftUpLeg");
+    EXPECT_EQ((*dofs)[0].channel, CT::Xrotation);
+}
+
+TEST(HipFlexion, NoneWithoutLegs) {
+    Skeleton s;
+    s.joints = {joint("a", -1, {0, 0, 0}, root6), joint("b", 0, {0, 10, 0}, rotations3)};
+    std::string error;
+    EXPECT_EQ(hip_flexion_dof(s, error), "");
+    EXPECT_EQ(error, "no legs found from the skeleton's shape");
+    EXPECT_FALSE(select_dofs(s, "hip-flexion", error));
+    EXPECT_EQ(error, "hip-flexion: no legs found from the skeleton's shape");
+}
+
+TEST(DofCorpus, HipFlexionOfCmuAsfAndBvh) {
+    HAL_REQUIRE_CORPUS();
+    std::string error;
+    EXPECT_EQ(hip_flexion_dof(corpus_skeleton("cmu-amc/16/16.asf"), error), "lfemur.rx");
+    EXPECT_EQ(hip_flexion_dof(corpus_skeleton("hdm05/bd/HDM_bd.asf"), error), "lfemur.rx");
+    EXPECT_EQ(hip_flexion_dof(corpus_skeleton("cmu-bvh/daz-friendly/02/02_03.bvh"), error), "lThigh.Xrotation");
+    EXPECT_EQ(hip_flexion_dof(corpus_skeleton("cmu-bvh/amc2bvh-raw/16/16_01.bvh"), error), "lfemur.Xrotation");
+    EXPECT_EQ(error, "");
 }
 
 // Unwrapped rotation curves of a real capture step by at most half a turn;

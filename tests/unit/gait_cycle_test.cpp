@@ -204,7 +204,7 @@ TEST(GaitCycle, DescribeReportsBadNames) {
     EXPECT_EQ(error, "'hip,knee' selects 2 DOFs, not one");
     o.cycle_dof = "still";  // constant: no period
     EXPECT_FALSE(describe(m, "x", o, error));
-    EXPECT_EQ(error, "no gait cycle found on still");
+    EXPECT_EQ(error, "no gait cycle found on still.Xrotation");  // as the skeleton spells the DOF
     o.cycle_dof = "hip";  // a joint: all its channels, here one
     EXPECT_TRUE(describe(m, "x", o, error)) << error;
 }
