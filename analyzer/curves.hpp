@@ -22,6 +22,8 @@ struct Dof {
     std::string channel_name;     // as the skeleton's format writes it: "rx" (ASF), "Xrotation" (BVH)
     checked::ChannelKind kind;    // rotation | translation
     std::size_t column;           // index of the channel in a clip frame
+
+    std::string name() const { return joint + "." + channel_name; }  // "lfemur.rx", as --dof names it
 };
 
 struct Curve {
@@ -76,10 +78,10 @@ std::vector<LegJoints> leg_joints(const runtime::Skeleton& skeleton);
 // axes, or a hip without rotation channels. The --dof group `hip-flexion`.
 std::string hip_flexion_dof(const runtime::Skeleton& skeleton, std::string& error);
 
-// The one DOF a selection names, as JOINT.CHANNEL in the skeleton's spelling
-// ("lfemur.rx" for "hip-flexion" or "LFEMUR.RX" on CMU's ASF). Empty, with
-// `error` set, when it names none or several ("'lfemur' selects 3 DOFs, not one").
-std::string one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error);
+// The one DOF a selection names (lfemur.rx for "hip-flexion" or "LFEMUR.RX"
+// on CMU's ASF). nullopt, with `error` set, when it names none or several
+// ("'lfemur' selects 3 DOFs, not one").
+std::optional<Dof> one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error);
 
 // The curves of `dofs` over the clip, in the order given: rotations unwrapped
 // frame to frame (runtime::unwrap_rotations: each value moved by whole turns

@@ -283,14 +283,14 @@ std::optional<std::vector<Dof>> select_dofs(const runtime::Skeleton& skeleton, s
 
 namespace hal::analyzer {
 
-std::string one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error) {
+std::optional<Dof> one_dof(const runtime::Skeleton& skeleton, std::string_view selection, std::string& error) {
     std::optional<std::vector<Dof>> dofs = select_dofs(skeleton, selection, error);
-    if (!dofs) return "";
+    if (!dofs) return std::nullopt;
     if (dofs->size() != 1) {
         error = fmt::format("'{}' selects {} DOFs, not one", selection, dofs->size());
-        return "";
+        return std::nullopt;
     }
-    return fmt::format("{}.{}", dofs->front().joint, dofs->front().channel_name);
+    return dofs->front();
 }
 
 }  // namespace hal::analyzer

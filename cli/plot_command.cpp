@@ -196,7 +196,7 @@ int run_plot(PlotCommandOptions o) {
     for (std::size_t i = 0; i < dofs->size(); ++i) {
         const analyzer::Dof& dof = (*dofs)[i];
         figures::TrackPanel panel;
-        panel.name = dof.joint + "." + dof.channel_name;
+        panel.name = dof.name();
         panel.kind = dof.kind;
         panel.curve_rate = rate;
         if (script) {

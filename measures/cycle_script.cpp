@@ -37,17 +37,14 @@ std::optional<Cycles> cycles_of(const runtime::Motion& motion, const checked::Sc
     problem = CyclesProblem::none;
     GaitCycleOptions c = options.cycle;
     c.lowpass = analysis_options.lowpass;
-    const std::string dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);  // as the skeleton spells it
-    if (dof.empty()) {
+    std::optional<analyzer::Dof> cycle_dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);
+    if (!cycle_dof) {
         problem = CyclesProblem::dof;
         return std::nullopt;
     }
-    std::optional<GaitCycle> gait = find_gait_cycle(motion, dof, c, error);
+    const std::string dof = cycle_dof->name();  // as the skeleton spells it
+    std::optional<GaitCycle> gait = find_gait_cycle(motion, *cycle_dof, c);
     if (!gait) {
-        if (!error.empty()) {
-            problem = CyclesProblem::dof;
-            return std::nullopt;
-        }
         // find_gait_cycle wants a pair of events a period apart; the events
         // alone may still be counted
         problem = CyclesProblem::no_cycles;

@@ -47,13 +47,13 @@ std::optional<GaitCycle> find_gait_cycle(std::span<const double> curve, double r
 std::optional<GaitCycle> find_gait_cycle(const runtime::Motion& motion, std::string_view dof, const GaitCycleOptions& options,
                                          std::string& error) {
     error.clear();
-    std::optional<std::vector<analyzer::Dof>> dofs = analyzer::select_dofs(motion.skeleton, dof, error);
-    if (!dofs) return std::nullopt;
-    if (dofs->size() != 1) {
-        error = fmt::format("'{}' selects {} DOFs, not one", dof, dofs->size());
-        return std::nullopt;
-    }
-    std::vector<analyzer::Curve> curves = analyzer::curves_of(motion, *dofs);
+    std::optional<analyzer::Dof> one = analyzer::one_dof(motion.skeleton, dof, error);
+    return one ? find_gait_cycle(motion, *one, options) : std::nullopt;
+}
+
+std::optional<GaitCycle> find_gait_cycle(const runtime::Motion& motion, const analyzer::Dof& dof,
+                                         const GaitCycleOptions& options) {
+    std::vector<analyzer::Curve> curves = analyzer::curves_of(motion, std::span(&dof, 1));
     return find_gait_cycle(curves.at(0).values, motion.clip.rate(), options);
 }
 
@@ -133,11 +133,11 @@ std::optional<PerformanceDescription> describe(const runtime::Motion& motion, st
     if (!options.cycle_dof.empty()) {
         GaitCycleOptions c = options.cycle;
         c.lowpass = options.analysis.lowpass;
-        const std::string dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);
-        if (dof.empty()) return std::nullopt;
-        p.cycle = find_gait_cycle(motion, dof, c, error);
+        std::optional<analyzer::Dof> dof = analyzer::one_dof(motion.skeleton, options.cycle_dof, error);
+        if (!dof) return std::nullopt;
+        p.cycle = find_gait_cycle(motion, *dof, c);
         if (!p.cycle) {
-            if (error.empty()) error = "no gait cycle found on " + dof;
+            error = "no gait cycle found on " + dof->name();
             return std::nullopt;
         }
     }

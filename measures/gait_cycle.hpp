@@ -75,6 +75,9 @@ std::optional<GaitCycle> find_gait_cycle(std::span<const double> curve, double r
 // no cycle is found.
 std::optional<GaitCycle> find_gait_cycle(const runtime::Motion& motion, std::string_view dof,
                                          const GaitCycleOptions& options, std::string& error);
+// The same on a DOF already selected (analyzer::one_dof): nullopt when no cycle is found.
+std::optional<GaitCycle> find_gait_cycle(const runtime::Motion& motion, const analyzer::Dof& dof,
+                                         const GaitCycleOptions& options);
 
 // The part of a track's description that belongs to a cycle [begin, end):
 // whole atoms, with their own durations and displacements, in order. Two
