@@ -136,9 +136,7 @@ std::string hip_flexion_dof(const runtime::Skeleton& skeleton, std::string& erro
         error = "no legs found from the skeleton's shape";
         return "";
     }
-    runtime::Pose rest;
-    const std::vector<double> frame = runtime::rest_frame(skeleton);
-    runtime::ForwardKinematics(skeleton).pose(frame.data(), rest);
+    const runtime::Pose rest = runtime::rest_pose(skeleton);
     auto at = [&](const LegJoints& leg) { return rest.joints[static_cast<std::size_t>(leg.hip)]; };
     const std::optional<runtime::BodyAxes> body = runtime::body_axes(skeleton);
     const LegJoints* leg = &legs.front();

@@ -169,9 +169,7 @@ std::string limb_motion(const runtime::Skeleton& skeleton, std::string_view join
         return fmt::format("a positive value moves {} toward {} (at the rest pose, in the skeleton's axes)", tip,
                            toward(u));
     // the tip's side of the body, for outwards / inwards
-    runtime::Pose rest;
-    std::vector<double> frame = runtime::rest_frame(skeleton);
-    runtime::ForwardKinematics(skeleton).pose(frame.data(), rest);
+    const runtime::Pose rest = runtime::rest_pose(skeleton);
     Eigen::Vector3d at = rest.joints[static_cast<std::size_t>(j)] + *bone;
     double side = body->left.dot(at) - body->midline;
     return fmt::format("a positive value moves {} toward {} ({}) at the rest pose", tip, toward(u),

@@ -29,9 +29,7 @@ std::optional<BodyAxes> body_axes(const Skeleton& skeleton) {
     std::optional<int> left_axis = axis_of_unit(map->normal);
     if (!left_axis) return std::nullopt;
 
-    std::vector<double> rest = rest_frame(skeleton);
-    Pose pose;
-    ForwardKinematics(skeleton).pose(rest.data(), pose);
+    const Pose pose = rest_pose(skeleton);
     std::vector<Eigen::Vector3d> tips(count);  // a joint's end site, else the joint
     Eigen::Vector3d lo = pose.joints[0], hi = pose.joints[0];
     for (int j = 0, e = 0; j < count; ++j) {

@@ -153,6 +153,13 @@ std::vector<double> rest_frame(const Skeleton& skeleton) {
     return frame;
 }
 
+Pose rest_pose(const Skeleton& skeleton) {
+    const std::vector<double> rest = rest_frame(skeleton);
+    Pose pose;
+    ForwardKinematics(skeleton).pose(rest.data(), pose);
+    return pose;
+}
+
 std::optional<MirrorMap> mirror_map(const Skeleton& skeleton,
                                     const std::vector<std::pair<std::string, std::string>>& explicit_pairs,
                                     std::string& error) {
@@ -205,9 +212,7 @@ std::optional<MirrorMap> mirror_map(const Skeleton& skeleton,
     map.partner = partner;
     map.size = skeleton_height(skeleton);
     const double size = map.size > 0 ? map.size : 1.0;
-    std::vector<double> rest = rest_frame(skeleton);
-    Pose pose;
-    ForwardKinematics(skeleton).pose(rest.data(), pose);
+    const Pose pose = rest_pose(skeleton);
     Eigen::Vector3d across = Eigen::Vector3d::Zero(), middle = Eigen::Vector3d::Zero();
     for (auto [l, r] : pairs) {
         across += pose.joints[l] - pose.joints[r];

@@ -81,6 +81,7 @@
 #include <vector>
 
 #include "runtime/clip.hpp"
+#include "runtime/forward_kinematics.hpp"
 
 namespace hal::runtime {
 
@@ -126,6 +127,8 @@ struct MirrorMap {
 
 // The channel values of the rest pose: rotations 0, positions at the joint's offset.
 std::vector<double> rest_frame(const Skeleton& skeleton);
+// The joints' and end sites' world positions at the rest pose (rest_frame by forward kinematics).
+Pose rest_pose(const Skeleton& skeleton);
 
 // The mirror rule of `skeleton`, with `explicit_pairs` (left, right joint
 // names) overriding the pairs found by name. On failure returns nullopt and
