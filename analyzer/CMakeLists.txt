@@ -12,4 +12,5 @@ add_library(hal_analyzer
 # prime lengths; README.md, docs/analyzer.md)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-target_link_libraries(hal_analyzer PUBLIC hal_runtime hal_grammar Eigen3::Eigen PRIVATE PkgConfig::FFTW3)
+# the paper's atom shapes: the fidelity bound of the artifact rules (segments.hpp)
+target_link_libraries(hal_analyzer PUBLIC hal_runtime hal_grammar Eigen3::Eigen PRIVATE hal_atom_shape PkgConfig::FFTW3)

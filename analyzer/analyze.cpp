@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "runtime/forward_kinematics.hpp"
 
@@ -20,13 +21,32 @@ std::string describe(const AnalyzeOptions& o) {
     std::string holds = o.holds.speed > 0 ? fmt::format("; holds: speed < {:g} deg/s or {:g} of height/s for >= {}",
                                                         o.holds.speed, o.holds.speed * o.holds.height_per_degree, artifact)
                                           : "";
+    std::string bound = std::isfinite(o.fidelity.mean) || std::isfinite(o.fidelity.max)
+                            ? fmt::format(" while the error stays within mean {:g} deg, max {:g} deg", o.fidelity.mean, o.fidelity.max)
+                            : "";
     return fmt::format("lowpass {:g} Hz (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
-                       "of peak speed{}; constant when range <= {:g} deg or {:g} of height; {} decimals",
+                       "of peak speed{}{}; constant when range <= {:g} deg or {:g} of height; {} decimals",
                        o.lowpass.cutoff_hz, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
-                       holds, o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
+                       bound, holds, o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
 }
 
 }  // namespace
+
+AnalyzeOptions default_analysis() {
+    AnalyzeOptions o;
+    o.holds.speed = default_hold_speed;
+    o.fidelity = default_fidelity;
+    return o;
+}
+
+AnalyzeOptions words_analysis() { return AnalyzeOptions{}; }
+
+AnalyzeOptions paper_segmentation() {
+    AnalyzeOptions o;
+    o.segments.min_swing = 0;
+    o.segments.min_speed_swing = 0;
+    return o;
+}
 
 Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const AnalyzeOptions& options,
                  const ScriptOrigin& origin) {
@@ -55,6 +75,9 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
                                                                              : options.track.translation_tolerance * height;
         bool rotation = curve.dof.kind == checked::ChannelKind::rotation;
         segment_options.hold_speed = options.holds.speed * (rotation ? 1 : options.holds.height_per_degree * height);
+        const double degree = rotation ? 1 : std::numbers::pi / 180 * height / 2;  // FidelityOptions
+        segment_options.max_mean_error = options.fidelity.mean * degree;
+        segment_options.max_error = options.fidelity.max * degree;
         std::vector<Segment> segments;
         auto [low, high] = std::minmax_element(filtered.begin(), filtered.end());
         if (filtered.size() >= 2 && *high - *low > tolerance) segments = segment(filtered, rate, segment_options);

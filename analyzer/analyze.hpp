@@ -11,6 +11,7 @@
 // The result always passes `hal check`: output that fails the checker is a bug.
 #pragma once
 
+#include <limits>
 #include <span>
 #include <string>
 
@@ -31,18 +32,48 @@ struct HoldOptions {
                                        // (the constant-track tolerances' ratio: 0.0025 of the height to 0.5°)
 };
 
-// The hold speed `hal analyze` uses by default (docs/analyzer.md, "Holds":
-// measured on the corpus). The library's AnalyzeOptions has holds off, so
-// that the measures, the round trip and the compression benchmark that rest
-// on it keep their notation-1 scripts and published figures.
+// The hold speed of default_analysis() (docs/analyzer.md, "Holds":
+// measured on the corpus). The library's AnalyzeOptions (the words preset)
+// has holds off.
 inline constexpr double default_hold_speed = 1;
 
+// The fidelity bound of the swing rules (segments.hpp, "Fidelity"), in
+// degrees; a translation's in the length of a degree at half the
+// skeleton's height (π/180 × height / 2, as the compression measures scale
+// it: docs/error_metrics.md). Infinite: no bound.
+struct FidelityOptions {
+    double mean = std::numeric_limits<double>::infinity();  // the reconstruction's mean |error| over a stretch
+    double max = std::numeric_limits<double>::infinity();   // at any frame the swing rules touch
+};
+
+// The member defaults are the words preset (words_analysis below).
 struct AnalyzeOptions {
     LowpassOptions lowpass;      // cutoff 4 Hz by default (docs/analyzer.md)
-    SegmentOptions segments;     // artifact rules (docs/analyzer.md); hold_speed is set per DOF from `holds`
+    SegmentOptions segments;     // artifact rules (docs/analyzer.md); hold_speed and the bound are set per DOF
     TrackOptions track;          // constant-track tolerances, value precision
     HoldOptions holds;           // off by default
+    FidelityOptions fidelity;    // none by default
 };
+
+// The bound default_analysis uses (docs/analyzer.md, "Fidelity": measured on
+// the corpus).
+inline constexpr FidelityOptions default_fidelity{0.25, 2.0};
+
+// The one analysis of every command that writes or measures a script
+// (hal analyze, roundtrip, view, compress-bench's defaults): the filter,
+// the duration rule, the swing rules within default_fidelity, and holds
+// at default_hold_speed.
+AnalyzeOptions default_analysis();
+
+// The paper's coarser words, for the measures that compare words
+// (reproducibility, selectivity, CVI; `--words`): every swing artifact
+// cancelled whatever it costs, no holds. Equal to AnalyzeOptions{}.
+AnalyzeOptions words_analysis();
+
+// The paper's segmentation alone: the filter and the duration rule, no
+// swing rule, no holds — the finest words, for tables that compare against
+// the paper's reconstruction (docs/compiler.md).
+AnalyzeOptions paper_segmentation();
 
 // What the script says about where it came from.
 struct ScriptOrigin {

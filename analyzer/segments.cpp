@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
+
+#include "compiler/atom_shape.hpp"
 
 namespace hal::analyzer {
 namespace {
@@ -373,33 +376,18 @@ struct Thresholds {
     double least_displacement;  // a velocity run's least swing
     double least_slope_change;  // an acceleration run's least swing (of d)
     double min_displacement;    // every segment moves this far
+    double max_mean_error = std::numeric_limits<double>::infinity();  // the fidelity bound (curve units)
+    double max_error = std::numeric_limits<double>::infinity();
+    bool bounded() const { return std::isfinite(max_mean_error) || std::isfinite(max_error); }
 };
 
-// The segments of a stretch `x` (frames from 0), with the differences of the
-// holds before and after it when it has them (raw_events); nullopt when it
-// has none that obey the rules (a stretch between two holds, or next to one).
-// Without holds, an empty result means the curve cannot move far enough in
-// one segment.
-std::optional<std::vector<Segment>> segment_stretch(std::span<const double> x, std::optional<double> before,
-                                                    std::optional<double> after, const Thresholds& t) {
+// The segments of events whose artifacts are cancelled: borders placed on
+// frames and every segment made to move far enough (repair). nullopt when
+// no segmentation obeys the rules (a stretch between two holds, or next to
+// one); without holds, empty when the curve cannot move far enough in one
+// segment.
+std::optional<std::vector<Segment>> finish(Events e, std::span<const double> x, const Thresholds& t) {
     const std::size_t n = x.size();
-    Events e = raw_events(x, before, after);
-    // a run's score: its length over the threshold, or its swing over the
-    // least swing that counts, whichever is smaller; below 1 it is an artifact
-    const double infinity = std::numeric_limits<double>::infinity();
-    auto score = [&](const Run& r) {
-        double by_length = t.length > 0 ? r.length / t.length : infinity;
-        // a run cut by an end of the clip shows only part of its swing: length only
-        double least = r.kind == Kind::velocity ? t.least_displacement : t.least_slope_change;
-        bool cut = (r.at_start || r.at_end) && !r.rest;
-        double by_swing = least > 0 && !cut ? r.swing / least : infinity;
-        return std::min(by_length, by_swing);
-    };
-    while (true) {
-        std::optional<Run> r = least_run(e, x, score);
-        if (!r || !(score(*r) < 1)) break;
-        cancel(e, *r);
-    }
     std::vector<std::size_t> borders;
     while (true) {
         if (!place(e, n, borders)) {
@@ -431,6 +419,171 @@ std::optional<std::vector<Segment>> segment_stretch(std::span<const double> x, s
         }
         return std::vector<Segment>{whole};
     }
+}
+
+// How far the paper's reconstruction of segments first..last lies from the
+// curve, frame by frame over frames segments[first].begin ..
+// segments[last].end: each segment is its atom's shape (atom_shape.hpp) from
+// the curve's value at its first frame to its value at its last, so the
+// error is 0 at every border. A segment's shape depends on its kineteme and
+// on its neighbours' (its border kinds), nothing further.
+std::vector<double> reconstruction_error(std::span<const double> x, std::span<const Segment> segments, std::size_t first,
+                                         std::size_t last, bool rest_start, bool rest_end) {
+    using compiler::Border;
+    const std::size_t origin = segments[first].begin;
+    std::vector<double> error(segments[last].end - origin + 1, 0.0);
+    for (std::size_t i = first; i <= last; ++i) {
+        const Segment& s = segments[i];
+        Border start = i > 0 ? compiler::border_between(segments[i - 1].kineteme, s.kineteme)
+                       : rest_start ? Border::rest
+                                    : compiler::start_border(s.kineteme);
+        Border end = i + 1 < segments.size() ? compiler::border_between(s.kineteme, segments[i + 1].kineteme)
+                     : rest_end ? Border::rest
+                                : compiler::end_border(s.kineteme);
+        compiler::Poly q = compiler::atom_shape(s.kineteme, start, end, compiler::paper_margin);
+        const double frames = static_cast<double>(s.end - s.begin), moved = x[s.end] - x[s.begin];
+        for (std::size_t k = s.begin + 1; k < s.end; ++k)
+            error[k - origin] =
+                std::abs(x[k] - (x[s.begin] + moved * compiler::shape_value(q, static_cast<double>(k - s.begin) / frames)));
+    }
+    return error;
+}
+
+bool same_segment(const Segment& a, const Segment& b) { return a.kineteme == b.kineteme && a.begin == b.begin && a.end == b.end; }
+
+// A run the swing rules would cancel, found again by where it lies.
+struct Candidate {
+    Kind kind;
+    double begin, length;
+    double cost;  // error added per atom saved, when last measured
+};
+
+bool same_run(const Run& r, const Candidate& c) { return r.kind == c.kind && r.begin == c.begin && r.length == c.length; }
+
+// The swing rules under the fidelity bound (segments.hpp, "Fidelity"):
+// greedy by least cost, each cancellation measured on the finished
+// segmentation, over the frames of the segments it changes and their
+// neighbours (the only ones whose reconstruction it can change); lazily, a
+// candidate's cost is measured again only when it comes first. Returns the
+// events with the accepted cancellations.
+Events cancel_within_bound(Events e, std::span<const double> x, const Thresholds& t,
+                           const std::function<bool(const Run&)>& is_candidate) {
+    std::optional<std::vector<Segment>> base = finish(e, x, t);
+    if (!base || base->empty()) return e;
+    std::vector<Segment> segments = std::move(*base);
+    std::vector<double> current = reconstruction_error(x, segments, 0, segments.size() - 1, e.rest_start, e.rest_end);
+    double current_sum = 0;
+    for (double v : current) current_sum += v;
+    const double mean_allowance = std::max(t.max_mean_error * static_cast<double>(x.size()), current_sum);
+
+    struct Trial {
+        Events events;
+        std::vector<Segment> segments;
+        std::size_t from = 0;        // the first frame whose error changes
+        std::vector<double> window;  // the new errors from there
+        double sum = 0;              // over the whole stretch
+    };
+    // the trial of cancelling r, when it saves an atom and stays within the bound
+    auto attempt = [&](const Run& r) -> std::optional<Trial> {
+        Trial trial{e, {}, 0, {}, 0};
+        cancel(trial.events, r);
+        std::optional<std::vector<Segment>> s = finish(trial.events, x, t);
+        if (!s || s->empty() || s->size() >= segments.size()) return std::nullopt;
+        trial.segments = std::move(*s);
+        const std::vector<Segment>& now = trial.segments;
+        std::size_t prefix = 0, suffix = 0;
+        while (prefix < now.size() && same_segment(now[prefix], segments[prefix])) ++prefix;
+        while (suffix + prefix < now.size() && same_segment(now[now.size() - 1 - suffix], segments[segments.size() - 1 - suffix]))
+            ++suffix;
+        const std::size_t first = prefix > 0 ? prefix - 1 : 0, last = std::min(now.size() - 1, now.size() - suffix);
+        trial.from = now[first].begin;
+        trial.window = reconstruction_error(x, now, first, last, e.rest_start, e.rest_end);
+        double before = 0, after = 0;
+        for (std::size_t k = 0; k < trial.window.size(); ++k) {
+            const double old = current[trial.from + k], error = trial.window[k];
+            before += old;
+            after += error;
+            if (error > old && error > t.max_error) return std::nullopt;
+        }
+        trial.sum = current_sum - before + after;
+        if (trial.sum > mean_allowance) return std::nullopt;
+        return trial;
+    };
+    auto cost_of = [&](const Trial& trial) {
+        return (trial.sum - current_sum) / static_cast<double>(segments.size() - trial.segments.size());
+    };
+
+    std::vector<Candidate> candidates;
+    auto add_new_candidates = [&] {
+        for_each_run(e, x, [&](const Run& r) {
+            if (!is_candidate(r)) return;
+            if (std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return same_run(r, c); })) return;
+            if (std::optional<Trial> trial = attempt(r)) candidates.push_back({r.kind, r.begin, r.length, cost_of(*trial)});
+        });
+    };
+    add_new_candidates();
+    auto order = [](const Candidate& a, const Candidate& b) { return a.cost != b.cost ? a.cost < b.cost : a.begin < b.begin; };
+    while (!candidates.empty()) {
+        auto first = std::min_element(candidates.begin(), candidates.end(), order);
+        std::optional<Run> run;
+        for_each_run(e, x, [&](const Run& r) {
+            if (!run && same_run(r, *first) && is_candidate(r)) run = r;
+        });
+        std::optional<Trial> trial;
+        if (run) trial = attempt(*run);
+        if (!trial) {  // gone, or no longer within the bound
+            candidates.erase(first);
+            continue;
+        }
+        first->cost = cost_of(*trial);
+        if (std::any_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return order(c, *first); }))
+            continue;  // dearer than it was: measure the new first
+        e = std::move(trial->events);
+        segments = std::move(trial->segments);
+        std::copy(trial->window.begin(), trial->window.end(), current.begin() + static_cast<std::ptrdiff_t>(trial->from));
+        current_sum = trial->sum;
+        candidates.erase(first);
+        add_new_candidates();
+    }
+    return e;
+}
+
+// The segments of a stretch `x` (frames from 0), with the differences of the
+// holds before and after it when it has them (raw_events); nullopt when it
+// has none that obey the rules (a stretch between two holds, or next to one).
+// Without holds, an empty result means the curve cannot move far enough in
+// one segment.
+std::optional<std::vector<Segment>> segment_stretch(std::span<const double> x, std::optional<double> before,
+                                                    std::optional<double> after, const Thresholds& t) {
+    Events e = raw_events(x, before, after);
+    // a run's score: its length over the threshold, or its swing over the
+    // least swing that counts, whichever is smaller; below 1 it is an artifact
+    const double infinity = std::numeric_limits<double>::infinity();
+    auto by_length = [&](const Run& r) { return t.length > 0 ? r.length / t.length : infinity; };
+    auto by_swing = [&](const Run& r) {
+        // a run cut by an end of the clip shows only part of its swing: length only
+        double least = r.kind == Kind::velocity ? t.least_displacement : t.least_slope_change;
+        bool cut = (r.at_start || r.at_end) && !r.rest;
+        return least > 0 && !cut ? r.swing / least : infinity;
+    };
+    if (!t.bounded()) {  // the words preset: every artifact goes, least score first
+        auto score = [&](const Run& r) { return std::min(by_length(r), by_swing(r)); };
+        while (true) {
+            std::optional<Run> r = least_run(e, x, score);
+            if (!r || !(score(*r) < 1)) break;
+            cancel(e, *r);
+        }
+        return finish(std::move(e), x, t);
+    }
+    // the duration rule first, unconditionally (the paper's); then the swing
+    // rules, within the bound
+    while (true) {
+        std::optional<Run> r = least_run(e, x, by_length);
+        if (!r || !(by_length(*r) < 1)) break;
+        cancel(e, *r);
+    }
+    e = cancel_within_bound(std::move(e), x, t, [&](const Run& r) { return by_swing(r) < 1; });
+    return finish(std::move(e), x, t);
 }
 
 // A hold: frames begin..end of the curve.
@@ -564,7 +717,8 @@ std::vector<Segment> segment(std::span<const double> x, double rate, const Segme
     double peak_slope = 0;
     for (std::size_t k = 0; k + 1 < n; ++k) peak_slope = std::max(peak_slope, std::abs(x[k + 1] - x[k]));
     const Thresholds t{options.artifact_frames(rate), options.min_swing * (*high - *low),
-                       options.min_speed_swing * peak_slope, options.min_displacement};
+                       options.min_speed_swing * peak_slope, options.min_displacement, options.max_mean_error,
+                       options.max_error};
     std::vector<Hold> holds = find_holds(x, rate, options);
     join_faint_stretches(holds, x, t);
     if (holds.size() == 1 && holds[0].begin == 0 && holds[0].end == n - 1) {

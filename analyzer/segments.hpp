@@ -36,6 +36,24 @@
 // around it is cancelled (B G R Y B with a short velocity dip loses the dip,
 // R Y, and then the short G between two B). docs/analyzer.md shows cases.
 //
+// Fidelity. The two swing rules judge a run by how little it moves, not by
+// what removing it costs: on a DOF with a large range (a root's heading that
+// turns through 720°) 5% of the range is a 36° turn. So they can be bounded
+// (`max_mean_error`, `max_error`, in curve units): the duration rule goes
+// first, unconditionally (the paper's rule); then a run the swing rules call
+// an artifact is cancelled only if the reconstruction stays within the
+// bound, greedily by least cost — the reconstruction error added per atom
+// saved — until no candidate fits. The reconstruction is the paper's (each
+// segment its atom's quartic from the curve's value at its first frame to
+// its value at its last, atom_shape.hpp), measured on the finished
+// segmentation (borders placed, repairs done) of the stretch being
+// segmented, against the curve given (the filtered one). Bound: the mean
+// absolute error over the stretch's frames at most `max_mean_error` (or at
+// most what it was before any swing rule, when that is already more), and no
+// frame whose error grows may exceed `max_error`. Without a bound (both
+// infinite) every swing artifact goes, least score first, mixed with the
+// duration rule, as the swing rules were first written (the words preset).
+//
 // Borders. Velocity events sit on their frame; acceleration events go to the
 // nearer free frame of their interval. Every segment lasts at least one frame
 // and its displacement is at least `min_displacement` in the direction of its
@@ -110,6 +128,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -127,6 +146,10 @@ struct SegmentOptions {
                                      // of the peak speed are artifacts (0 turns either test off)
     double hold_speed = 0;           // curve units per second: slower than this for at least `artifact`
                                      // is a hold (0: no holds)
+    // The fidelity bound of the swing rules ("Fidelity" above), in curve
+    // units; infinite: none.
+    double max_mean_error = std::numeric_limits<double>::infinity();
+    double max_error = std::numeric_limits<double>::infinity();
 
     double artifact_frames(double rate) const { return unit == Unit::frames ? artifact : artifact * rate / 1000; }
 };

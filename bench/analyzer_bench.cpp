@@ -2,7 +2,10 @@
 // ($HAL_MOCAP_DIR or ../shared/mocap, cmu-amc/<subject>/*.amc with the ASF
 // of their folder):
 //   BM_Analyze        analyze() alone on clips held in memory: samples/s
-//                     (frames × DOFs), one thread;
+//                     (frames × DOFs), one thread; /0 the default analysis
+//                     (the fidelity-bounded swing rules and holds), /1 the
+//                     words preset (the swing rules unbounded, no holds: the
+//                     analysis before the bound);
 //   BM_Lowpass, BM_Segment  its two costly steps, samples/s;
 //   BM_AnalyzeFiles   end to end per file — read ASF and AMC, analyze,
 //                     write the script text: files/s and samples/s.
@@ -66,16 +69,18 @@ std::size_t samples_of(const runtime::Motion& m) { return m.clip.frames * m.skel
 
 void BM_Analyze(benchmark::State& state) {
     if (!require_corpus(state)) return;
+    const analyzer::AnalyzeOptions options = state.range(0) == 0 ? analyzer::default_analysis() : analyzer::words_analysis();
+    state.SetLabel(state.range(0) == 0 ? "default" : "words");
     std::size_t samples = 0;
     for (auto _ : state)
         for (const runtime::Motion& m : motions()) {
-            analyzer::Analysis a = analyzer::analyze(m, {}, {}, {});
+            analyzer::Analysis a = analyzer::analyze(m, {}, options, {});
             benchmark::DoNotOptimize(a.counts.atoms);
             samples += samples_of(m);
         }
     state.counters["samples/s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Analyze)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Analyze)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The curves of every clip, unwrapped, held in memory.
 const std::vector<std::pair<double, std::vector<double>>>& all_curves() {

@@ -21,6 +21,7 @@ add_executable(hal
   convert_command.cpp
   fmt_command.cpp
   info_command.cpp
+  analysis_options.cpp
   analyze_command.cpp
   compile_command.cpp
   roundtrip_command.cpp

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "analyzer/analyze.hpp"
+#include "cli/analysis_options.hpp"
 #include "cli/batch.hpp"
 #include "cli/commands.hpp"
 #include "cli/io.hpp"
@@ -34,9 +35,6 @@ namespace fs = std::filesystem;
 
 unsigned hardware_threads() { return std::max(std::thread::hardware_concurrency(), 1u); }
 
-// hal analyze's analysis: the library's, with holds (docs/analyzer.md, "Holds").
-analyzer::AnalyzeOptions with_holds() { return analyze_defaults(); }
-
 struct AnalyzeCommandOptions {
     std::vector<std::string> inputs;
     std::string output, list;
@@ -44,31 +42,12 @@ struct AnalyzeCommandOptions {
     double rate = 0;
     bool rate_given = false;
     std::string dofs;
-    analyzer::AnalyzeOptions analysis = with_holds();
-    std::string min_atom;  // DURATION; set from analysis.segments when not given
+    AnalysisOptions analysis_options;  // analysis_options.analysis: what analyze() is given
     int jobs = static_cast<int>(hardware_threads());
     bool quiet = false;
     bool cycles = false;                    // --cycles: one cycle and its repetition (docs/analyzer.md, "Cycles")
     measures::CyclesOptions cycle_options;  // --cycle-dof
 };
-
-std::string duration_text(const analyzer::SegmentOptions& s) {
-    return fmt::format("{}{}", s.artifact, s.unit == analyzer::SegmentOptions::Unit::frames ? "f" : "ms");
-}
-
-// "50ms", "0.05s" or "6f" into `segments`.
-bool parse_duration(const std::string& text, analyzer::SegmentOptions& segments) {
-    double value = 0;
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc{} || !std::isfinite(value) || value < 0) return false;
-    std::string_view unit(end, text.data() + text.size());
-    if (unit == "ms") segments.unit = analyzer::SegmentOptions::Unit::milliseconds;
-    else if (unit == "s") segments.unit = analyzer::SegmentOptions::Unit::milliseconds, value *= 1000;
-    else if (unit == "f") segments.unit = analyzer::SegmentOptions::Unit::frames;
-    else return false;
-    segments.artifact = value;
-    return true;
-}
 
 // The options' values, checked; an empty string when they are all usable.
 std::string check_options(AnalyzeCommandOptions& o) {
@@ -76,34 +55,9 @@ std::string check_options(AnalyzeCommandOptions& o) {
         if (std::string problem = rate_problem(o.rate); !problem.empty()) return problem;
         o.load.rate = o.rate;
     }
-    const analyzer::LowpassOptions& lowpass = o.analysis.lowpass;
-    if (!(std::isfinite(lowpass.cutoff_hz) && lowpass.cutoff_hz > 0)) return "--cutoff must be above 0";
-    if (!(std::isfinite(lowpass.rolloff) && lowpass.rolloff >= 0)) return "--rolloff must be 0 or more";
-    if (!(std::isfinite(o.analysis.track.rotation_tolerance) && o.analysis.track.rotation_tolerance >= 0))
-        return "--constant-below must be 0 or more";
-    const analyzer::SegmentOptions& segments = o.analysis.segments;
-    if (!(std::isfinite(segments.min_swing) && segments.min_swing >= 0)) return "--min-swing must be 0 or more";
-    if (!(std::isfinite(segments.min_speed_swing) && segments.min_speed_swing >= 0))
-        return "--min-speed-swing must be 0 or more";
-    if (!(std::isfinite(o.analysis.holds.speed) && o.analysis.holds.speed >= 0)) return "--hold-speed must be 0 or more";
-    if (o.analysis.track.decimals < 0 || o.analysis.track.decimals > 9) return "--decimals must be from 0 to 9";
+    if (std::string problem = finish_analysis_options(o.analysis_options); !problem.empty()) return problem;
     if (o.jobs < 1) return "--jobs must be at least 1";
-    if (!o.min_atom.empty() && !parse_duration(o.min_atom, o.analysis.segments))
-        return fmt::format("--min-atom '{}' is not a duration: write milliseconds (50ms), seconds (0.05s) "
-                           "or frames (6f)",
-                           o.min_atom);
     return {};
-}
-
-// The action name a file stem makes: letters, digits, '_' and '-' kept,
-// anything else '_', and "clip_" first unless it starts with a letter or '_'.
-std::string action_name(const std::string& path) {
-    std::string name = fs::path(path).stem().string();
-    auto ascii_alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
-    for (char& c : name)
-        if (!ascii_alpha(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') c = '_';
-    if (name.empty() || !(ascii_alpha(name[0]) || name[0] == '_')) name = "clip_" + name;
-    return name;
 }
 
 // `skeleton` as the script in `script_folder` (the current directory when
@@ -139,7 +93,7 @@ Outcome analyze_capture(const AnalyzeCommandOptions& o, const std::string& input
         outcome.status = status_diagnostics;
         return outcome;
     }
-    if (std::string problem = cutoff_problem(o.analysis.lowpass.cutoff_hz, motion.clip.rate(), input);
+    if (std::string problem = cutoff_problem(o.analysis_options.analysis.lowpass.cutoff_hz, motion.clip.rate(), input);
         !problem.empty()) {
         render_plain_error(reports, problem);
         outcome.status = status_usage;
@@ -161,12 +115,12 @@ Outcome analyze_capture(const AnalyzeCommandOptions& o, const std::string& input
     origin.action = action_name(input);
     origin.source = input;
     origin.skeleton = skeleton_reference(loaded->format == Format::amc ? loaded->skeleton_path : input, script_folder);
-    analyzer::Analysis analysis = analyzer::analyze(motion, dofs, o.analysis, origin);
+    analyzer::Analysis analysis = analyzer::analyze(motion, dofs, o.analysis_options.analysis, origin);
     if (o.cycles) {
         std::string error;
         measures::CyclesProblem problem;
         std::optional<measures::Cycles> cycles =
-            measures::cycles_of(motion, analysis.script, o.analysis, o.cycle_options, error, problem);
+            measures::cycles_of(motion, analysis.script, o.analysis_options.analysis, o.cycle_options, error, problem);
         if (!cycles) {
             render_plain_error(reports, problem == measures::CyclesProblem::dof
                                             ? fmt::format("--cycle-dof: {} (name the DOF whose minima part the "
@@ -373,7 +327,6 @@ std::string dof_help() {
 
 void add_analyze_command(CLI::App& app, int& status) {
     auto options = std::make_shared<AnalyzeCommandOptions>();
-    const analyzer::AnalyzeOptions defaults = with_holds();
     CLI::App* sub = app.add_subcommand(
         "analyze", "Analyse motion capture into a script: BVH or AMC, one file or a batch of files and folders");
     sub->add_option("inputs", options->inputs, "A .bvh or .amc file; several files or folders make a batch")
@@ -390,42 +343,7 @@ void add_analyze_command(CLI::App& app, int& status) {
                                         "Frame rate to use instead of the input's (AMC: 120 by default)")
                             ->type_name("FPS");
     sub->add_option("--dof", options->dofs, dof_help())->type_name("SELECTION");
-    sub->add_option("--cutoff", options->analysis.lowpass.cutoff_hz,
-                    fmt::format("Low-pass cutoff: frequencies kept entirely (default: {})", defaults.lowpass.cutoff_hz))
-        ->type_name("HZ");
-    sub->add_option("--rolloff", options->analysis.lowpass.rolloff,
-                    fmt::format("Width of the filter's transition above the cutoff, as a fraction of it "
-                                "(default: {})",
-                                defaults.lowpass.rolloff))
-        ->type_name("F");
-    sub->add_option("--min-atom", options->min_atom,
-                    fmt::format("Movements shorter than this are noise, merged into their neighbours:\n"
-                                "milliseconds (50ms), seconds (0.05s) or frames (6f) (default: {})",
-                                duration_text(defaults.segments)))
-        ->type_name("DURATION");
-    sub->add_option("--min-swing", options->analysis.segments.min_swing,
-                    fmt::format("Back-and-forth movements smaller than this fraction of a DOF's range are noise "
-                                "(default: {})",
-                                defaults.segments.min_swing))
-        ->type_name("F");
-    sub->add_option("--min-speed-swing", options->analysis.segments.min_speed_swing,
-                    fmt::format("Bumps of speed inside one rise or fall smaller than this fraction of the DOF's peak "
-                                "speed are noise (default: {})",
-                                defaults.segments.min_speed_swing))
-        ->type_name("F");
-    sub->add_option("--hold-speed", options->analysis.holds.speed,
-                    fmt::format("A DOF slower than this for at least --min-atom is at rest: a hold, H (notation 2).\n"
-                                "In degrees per second; translations: this × {:g} of the skeleton's height per second.\n"
-                                "0: no holds, a notation 1 script (default: {:g})",
-                                defaults.holds.height_per_degree, defaults.holds.speed))
-        ->type_name("DEG/S");
-    sub->add_option("--constant-below", options->analysis.track.rotation_tolerance,
-                    fmt::format("A rotation whose range is at most this is written as constant (default: {})",
-                                defaults.track.rotation_tolerance))
-        ->type_name("DEG");
-    sub->add_option("--decimals", options->analysis.track.decimals,
-                    fmt::format("Decimal places of the values written, 0 to 9 (default: {})", defaults.track.decimals))
-        ->type_name("N");
+    add_analysis_options(sub, options->analysis_options);
     sub->add_option("-j,--jobs", options->jobs,
                     fmt::format("Files analysed at once in a batch (default: the hardware threads, {} here)",
                                 hardware_threads()))

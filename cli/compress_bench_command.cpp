@@ -62,7 +62,7 @@ struct ClipResult {
 
 bool is_reference(const compression::Setting& s) {
     const compression::KinetologySetting& k = s.kinetology;
-    const analyzer::AnalyzeOptions r = compiler::roundtrip_analysis();
+    const analyzer::AnalyzeOptions r = analyzer::paper_segmentation();
     return s.method == Method::kinetology && k.analysis.lowpass.cutoff_hz == r.lowpass.cutoff_hz &&
            k.analysis.segments.min_swing == r.segments.min_swing &&
            k.analysis.segments.min_speed_swing == r.segments.min_speed_swing && k.value_step == 0 &&

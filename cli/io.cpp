@@ -165,6 +165,15 @@ std::optional<SourceFile> read_source(const std::string& path) {
     return source;
 }
 
+std::string action_name(const std::string& path) {
+    std::string name = std::filesystem::path(path).stem().string();
+    auto ascii_alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+    for (char& c : name)
+        if (!ascii_alpha(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') c = '_';
+    if (name.empty() || !(ascii_alpha(name[0]) || name[0] == '_')) name = "clip_" + name;
+    return name;
+}
+
 std::string path_reference(const std::string& target, const std::filesystem::path& folder) {
     namespace fs = std::filesystem;
     std::error_code ec;

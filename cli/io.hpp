@@ -37,6 +37,11 @@ std::optional<SourceFile> read_source(const std::string& path, std::string& erro
 // skeleton line and an AMC's "#!OML:ASF" header.
 std::string path_reference(const std::string& target, const std::filesystem::path& folder);
 
+// The action name a capture's file stem makes for its script: letters,
+// digits, '_' and '-' kept, anything else '_', and "clip_" first unless it
+// starts with a letter or '_'.
+std::string action_name(const std::string& path);
+
 // Replaces `path` with `contents` atomically. Returns false and sets `error`
 // on failure, leaving `path` as it was.
 bool write_file_atomically(const std::string& path, const std::string& contents, std::string& error);

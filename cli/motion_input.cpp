@@ -13,11 +13,7 @@
 
 namespace hal::cli {
 
-analyzer::AnalyzeOptions analyze_defaults() {
-    analyzer::AnalyzeOptions o;
-    o.holds.speed = analyzer::default_hold_speed;
-    return o;
-}
+analyzer::AnalyzeOptions analyze_defaults() { return analyzer::default_analysis(); }
 
 namespace {
 

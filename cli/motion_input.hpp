@@ -29,7 +29,7 @@ struct MotionInput {
     std::optional<checked::Script> script;  // the flat script, or the capture's analysis (when asked)
 };
 
-// hal analyze's analysis: the library's defaults, with holds (docs/analyzer.md).
+// hal analyze's analysis: analyzer::default_analysis() (docs/analyzer.md).
 analyzer::AnalyzeOptions analyze_defaults();
 
 // Loads `path` by its extension (.hal, .bvh, .amc). On failure reports (as

@@ -1,7 +1,8 @@
 // hal roundtrip CAPTURE: analyze -> compile -> compare with the original,
-// unfiltered capture (compiler/roundtrip.hpp). Prints the errors per DOF and
+// unfiltered capture (compiler/roundtrip.hpp), with hal analyze's analysis
+// and options (cli/analysis_options.hpp). Prints the errors per DOF and
 // overall (cli/error_report.hpp, as hal diff does), the atom rate and the
-// script's size next to the file's.
+// script's size next to the file's; --script saves the script it measured.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/error_report.hpp"
 #include "cli/io.hpp"
@@ -25,11 +27,12 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RoundtripOptions {
-    std::string input, output, format = "text", method = "smooth", ends = "free-translations", dofs;
+    std::string input, output, script, format = "text", method = "smooth", ends = "free-translations", dofs;
     LoadOptions load;
     double rate = 0;
     bool rate_given = false;
-    analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
+    AnalysisOptions analysis_options;
+    const analyzer::AnalyzeOptions& analysis() const { return analysis_options.analysis; }
 };
 
 void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const compiler::RoundTrip& r,
@@ -37,10 +40,7 @@ void print_text(const RoundtripOptions& o, const runtime::Motion& capture, const
     const metrics::MotionError& e = r.error;
     std::cout << fmt::format("file       {} ({} frames at {:.6g} fps, {} DOFs analysed)\n", o.input, capture.clip.frames,
                              capture.clip.rate(), e.dofs.size());
-    std::cout << fmt::format("analysis   cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}\n",
-                             o.analysis.lowpass.cutoff_hz, o.analysis.segments.min_swing,
-                             o.analysis.segments.min_speed_swing,
-                             o.analysis.holds.speed > 0 ? fmt::format(", holds below {:g} deg/s", o.analysis.holds.speed) : "");
+    std::cout << fmt::format("analysis   {}\n", analysis_summary(o.analysis()));
     std::cout << fmt::format("method     {}{}\n", o.method, o.method == "smooth" ? ", ends " + o.ends : "");
     std::cout << fmt::format("script     {} bytes, {:.3g}% of the file's {} bytes\n", r.script.size(),
                              100.0 * static_cast<double>(r.script.size()) / static_cast<double>(file_bytes), file_bytes);
@@ -55,10 +55,12 @@ void print_json_report(const RoundtripOptions& o, const runtime::Motion& capture
                    {"rate", capture.clip.rate()},
                    {"method", o.method},
                    {"ends", o.ends},
-                   {"cutoff", o.analysis.lowpass.cutoff_hz},
-                   {"min_swing", o.analysis.segments.min_swing},
-                   {"min_speed_swing", o.analysis.segments.min_speed_swing},
-                   {"hold_speed", o.analysis.holds.speed},
+                   {"cutoff", o.analysis().lowpass.cutoff_hz},
+                   {"min_swing", o.analysis().segments.min_swing},
+                   {"min_speed_swing", o.analysis().segments.min_speed_swing},
+                   {"max_mean_error", o.analysis().fidelity.mean},
+                   {"max_error", o.analysis().fidelity.max},
+                   {"hold_speed", o.analysis().holds.speed},
                    {"script_bytes", r.script.size()},
                    {"file_bytes", file_bytes},
                    {"atoms", r.total_atoms},
@@ -68,23 +70,12 @@ void print_json_report(const RoundtripOptions& o, const runtime::Motion& capture
     print_json(report);
 }
 
-// The analysis options' values, checked as hal analyze checks them; an empty
-// string when they are usable.
-std::string check_analysis(const analyzer::AnalyzeOptions& a) {
-    if (!(std::isfinite(a.lowpass.cutoff_hz) && a.lowpass.cutoff_hz > 0)) return "--cutoff must be above 0";
-    if (!(std::isfinite(a.segments.min_swing) && a.segments.min_swing >= 0)) return "--min-swing must be 0 or more";
-    if (!(std::isfinite(a.segments.min_speed_swing) && a.segments.min_speed_swing >= 0))
-        return "--min-speed-swing must be 0 or more";
-    if (!(std::isfinite(a.holds.speed) && a.holds.speed >= 0)) return "--hold-speed must be 0 or more";
-    return {};
-}
-
 // Every problem goes to `problems`, naming the input (with --format=json,
 // the caller prints them as check --format=json prints a file, unless the
 // report was printed: `printed`, with them in it).
 int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
     auto fail = [&](const std::string& message) { problems.error(message, o.input); };
-    if (std::string problem = check_analysis(o.analysis); !problem.empty()) {
+    if (std::string problem = finish_analysis_options(o.analysis_options); !problem.empty()) {
         fail(problem);
         return status_usage;
     }
@@ -95,8 +86,16 @@ int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
         }
         o.load.rate = o.rate;
     }
-    if (!o.output.empty() && format_of(o.output) != Format::bvh) {
-        fail(fmt::format("'{}': the compiled motion is written as a .bvh file", o.output));
+    std::optional<Format> target;
+    if (!o.output.empty()) {
+        target = format_of(o.output);
+        if (target != Format::bvh && target != Format::amc) {
+            fail(fmt::format("'{}': the compiled motion must be a .bvh or .amc file", o.output));
+            return status_usage;
+        }
+    }
+    if (!o.script.empty() && fs::path(o.script).extension() != ".hal") {
+        fail(fmt::format("'{}': the script must be a .hal file", o.script));
         return status_usage;
     }
     int status;
@@ -107,7 +106,11 @@ int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
         fail(fmt::format("'{}' has no motion to round-trip (at least 2 frames)", o.input));
         return loaded->format == Format::asf ? status_usage : status_diagnostics;
     }
-    if (std::string problem = cutoff_problem(o.analysis.lowpass.cutoff_hz, capture.clip.rate(), o.input);
+    if (target == Format::amc && loaded->format != Format::amc) {
+        fail(fmt::format("'{}': AMC output needs an ASF skeleton: this capture is a BVH", o.output));
+        return status_usage;
+    }
+    if (std::string problem = cutoff_problem(o.analysis().lowpass.cutoff_hz, capture.clip.rate(), o.input);
         !problem.empty()) {
         fail(problem);
         return status_usage;
@@ -126,14 +129,27 @@ int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
     compiler::CompileOptions compile;
     compile.method = *compiler::method_from_name(o.method);
     compile.ends = *compiler::ends_from_name(o.ends);
+    // the script hal analyze would write to the same place
+    const std::string skeleton = loaded->format == Format::amc ? loaded->skeleton_path : o.input;
     analyzer::ScriptOrigin origin;
+    origin.action = action_name(o.input);
     origin.source = o.input;
-    compiler::RoundTrip r = compiler::round_trip(capture, dofs, o.analysis, compile, origin);
+    origin.skeleton = path_reference(skeleton, fs::path(o.script.empty() ? std::string(".") : o.script).parent_path());
+    compiler::RoundTrip r = compiler::round_trip(capture, dofs, o.analysis(), compile, origin);
     std::error_code ec;
     std::uintmax_t bytes = fs::file_size(o.input, ec);
     if (ec) bytes = 0;
-    const int written =
-        o.output.empty() ? status_ok : write_motion(o.output, Format::bvh, r.compiled, o.output, {}, problems);
+    int written = status_ok;
+    if (!o.script.empty()) {
+        std::string error;
+        if (!write_file_atomically(o.script, r.script, error)) {
+            fail(error);
+            written = status_usage;
+        }
+    }
+    if (target && written == status_ok)
+        written = write_motion(o.output, *target, r.compiled, o.output,
+                               *target == Format::amc ? loaded->skeleton_path : std::string{}, problems);
     if (o.format == "json") print_json_report(o, capture, r, bytes, problems);
     else print_text(o, capture, r, bytes);
     printed = true;
@@ -147,35 +163,26 @@ void add_roundtrip_command(CLI::App& app, int& status) {
     CLI::App* sub = app.add_subcommand(
         "roundtrip", "Analyze a capture, compile the script back, and measure what survived the trip");
     sub->add_option("input", options->input, "A .bvh or .amc file")->required()->type_name("FILE");
-    sub->add_option("-o,--output", options->output, "Also write the compiled motion to this .bvh file")->type_name("FILE");
+    sub->add_option("-o,--output", options->output,
+                    "Also write the compiled motion to this .bvh file, or .amc for an AMC capture (with its ASF)")
+        ->type_name("FILE");
+    sub->add_option("--script", options->script, "Also write the script it measured to this .hal file")
+        ->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--method", options->method, "Synthesis: smooth (default) or paper")->check(CLI::IsMember({"paper", "smooth"}));
     sub->add_option("--dof", options->dofs, "DOFs to analyse (as for hal analyze; default: all)")->type_name("SELECTION");
-    sub->add_option("--cutoff", options->analysis.lowpass.cutoff_hz,
-                    fmt::format("The analysis's low-pass cutoff (default: {})", analyzer::LowpassOptions{}.cutoff_hz))
-        ->type_name("HZ");
     sub->add_option("--ends", options->ends,
                     "Smooth synthesis's track ends: free-translations (default), rest or free")
         ->check(CLI::IsMember({"rest", "free-translations", "free"}));
-    sub->add_option("--min-swing", options->analysis.segments.min_swing,
-                    "The analysis's stroke rule, as for hal analyze (default: 0, off)")
-        ->type_name("F");
-    sub->add_option("--min-speed-swing", options->analysis.segments.min_speed_swing,
-                    "The analysis's speed-bump rule, as for hal analyze (default: 0, off)")
-        ->type_name("F");
-    sub->add_option("--hold-speed", options->analysis.holds.speed,
-                    "The analysis's holds, as for hal analyze (default: 0, no holds)")
-        ->type_name("DEG/S");
+    add_analysis_options(sub, options->analysis_options);
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
-    sub->footer(fmt::format(
-                "The analysis is hal analyze's without its two swing rules and its holds (the paper's segmentation: the\n"
-                "filter and the 50 ms rule); --min-swing 0.05 --min-speed-swing 0.6 --hold-speed {:g} gives hal analyze's\n"
-                "defaults.\n"
-                "Errors are against the original, unfiltered capture: per DOF over every frame (degrees, or length\n"
-                "units for translations), and per joint position through forward kinematics.\n"
-                "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.",
-                analyzer::default_hold_speed));
+    sub->footer(
+        "The analysis is hal analyze's, with the same options and defaults: the script --script saves is the one\n"
+        "'hal analyze' writes and the one measured here (its skeleton line relative to the script's folder).\n"
+        "Errors are against the original, unfiltered capture: per DOF over every frame (degrees, or length\n"
+        "units for translations), and per joint position through forward kinematics.\n"
+        "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.");
     sub->callback([options, rate, &status] {
         options->rate_given = rate->count() > 0;
         Problems problems(std::cerr, options->format == "json");

@@ -129,7 +129,7 @@ int run_view(ViewOptions& o) {
         analyzer::ScriptOrigin origin;
         origin.source = path;
         compiler::RoundTrip r =
-            compiler::round_trip(input->motion, {}, compiler::roundtrip_analysis(), in.compile, origin);
+            compiler::round_trip(input->motion, {}, analyzer::default_analysis(), in.compile, origin);
         viewer::ViewMotion rebuilt;
         rebuilt.name = shown.name;
         rebuilt.path = path + " (round trip)";

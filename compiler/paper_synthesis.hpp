@@ -112,6 +112,7 @@
 
 #include <vector>
 
+#include "compiler/atom_shape.hpp"
 #include "compiler/track_curve.hpp"
 #include "grammar/checked.hpp"
 
@@ -120,7 +121,7 @@ namespace hal::compiler {
 struct PaperOptions {
     // How far inside its feasible interval the free parameter stays, as a
     // fraction of the interval's width, in (0, 0.5]. See above for the choice.
-    double margin = 7.0 / 19;
+    double margin = paper_margin;
 };
 
 // The paper's curve of a quantitative track at `rate` frames per second:

@@ -6,13 +6,6 @@
 
 namespace hal::compiler {
 
-analyzer::AnalyzeOptions roundtrip_analysis() {
-    analyzer::AnalyzeOptions options;
-    options.segments.min_swing = 0;
-    options.segments.min_speed_swing = 0;
-    return options;
-}
-
 double RoundTrip::atoms_per_dof_second() const {
     return atoms.empty() || seconds <= 0 ? 0
                                          : static_cast<double>(total_atoms) / (static_cast<double>(atoms.size()) * seconds);

@@ -23,13 +23,6 @@ struct RoundTrip {
     double atoms_per_dof_second() const;
 };
 
-// The analysis the round trip uses by default: the analyzer's filter and
-// duration rule, without its two swing rules (min_swing = min_speed_swing =
-// 0) — the paper's own segmentation. The swing rules make words reproducible
-// across performers (docs/analyzer.md); for reconstruction they cost more
-// than half of the error (docs/compiler.md, "Measured").
-analyzer::AnalyzeOptions roundtrip_analysis();
-
 // Contract: the motion has at least 2 frames; dofs as for analyzer::analyze.
 RoundTrip round_trip(const runtime::Motion& capture, std::span<const analyzer::Dof> dofs,
                      const analyzer::AnalyzeOptions& analysis, const CompileOptions& compile,

@@ -58,6 +58,7 @@ add_executable(hal_unit_tests
   unit/rotation_test.cpp
   unit/script_writer_test.cpp
   unit/segments_test.cpp
+  unit/fidelity_test.cpp
   unit/selectivity_test.cpp
   unit/skeleton_check_test.cpp
   unit/smooth_synthesis_test.cpp

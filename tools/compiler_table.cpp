@@ -1,11 +1,14 @@
-// hal_compiler_table [--cutoff HZ]... [--min-swing F] [--min-speed-swing F]
+// hal_compiler_table [--analysis default|words|paper] [--cutoff HZ]...
+//                    [--min-swing F] [--min-speed-swing F] [--max-mean-error DEG]
+//                    [--max-error DEG] [--hold-speed DEG/S]
 //                    [--paper-margin M] [--smooth-margin M] [--continuity N]
 //                    [--ends rest|free-translations|free] [--mocap DIR]
 // The measurement behind docs/compiler.md, a table like the paper's Table 2.
 // For the eight stand-ins of the paper's compression table and the 20 CMU
 // walks of ../shared/mocap/README.md ("Useful sets"), each analysed with
-// hal roundtrip's analysis (compiler::roundtrip_analysis; or another low-pass
-// cutoff or artifact thresholds) and compiled back with both synthesis methods
+// the one analysis of hal analyze and hal roundtrip (analyzer::default_analysis;
+// or the words preset, the paper's segmentation, another low-pass cutoff or
+// other artifact rules) and compiled back with both synthesis methods
 // (compiler::round_trip), it prints one markdown row per clip:
 //   frames, rate, atoms, atoms per DOF-second, script size / file size (%),
 //   the paper's Table 2 error for the action a stand-in replaces,
@@ -186,13 +189,20 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
     analysis.lowpass.cutoff_hz = cutoff;
     auto same = [&](const analyzer::AnalyzeOptions& o) {
         return cutoff == o.lowpass.cutoff_hz && analysis.segments.min_swing == o.segments.min_swing &&
-               analysis.segments.min_speed_swing == o.segments.min_speed_swing;
+               analysis.segments.min_speed_swing == o.segments.min_speed_swing &&
+               analysis.fidelity.mean == o.fidelity.mean && analysis.fidelity.max == o.fidelity.max &&
+               analysis.holds.speed == o.holds.speed;
     };
-    fmt::print("### Analyzer cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}\n\n", cutoff, analysis.segments.min_swing,
-               analysis.segments.min_speed_swing,
-               same(compiler::roundtrip_analysis()) ? " (hal roundtrip's defaults)"
-               : same(analyzer::AnalyzeOptions{}) ? " (hal analyze's defaults)"
-                                                  : "");
+    const bool bounded = std::isfinite(analysis.fidelity.mean) || std::isfinite(analysis.fidelity.max);
+    fmt::print("### Analyzer cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}, hold speed {:g} deg/s{}\n\n", cutoff,
+               analysis.segments.min_swing, analysis.segments.min_speed_swing,
+               bounded ? fmt::format(" within mean {:g} deg, max {:g} deg", analysis.fidelity.mean, analysis.fidelity.max)
+                       : std::string(),
+               analysis.holds.speed,
+               same(analyzer::default_analysis()) ? " (the default analysis: hal analyze, hal roundtrip)"
+               : same(analyzer::words_analysis()) ? " (the words preset, --words)"
+               : same(analyzer::paper_segmentation()) ? " (the paper's segmentation)"
+                                                      : "");
     fmt::print("| clip | action | frames | rate | atoms | atoms / DOF-s | script / file | paper's error ° (Table 2) "
                "| mean ° paper | mean ° smooth | max ° paper | max ° smooth | joint pos. % paper | joint pos. % smooth | filtered curve's mean ° |\n");
     fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -294,16 +304,17 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
 
 int usage(const char* argv0) {
     fmt::print(stderr,
-               "usage: {} [--cutoff HZ]... [--min-swing F] [--min-speed-swing F] [--paper-margin M] [--smooth-margin M] [--continuity 0|1|2] [--ends E] [--mocap DIR]\n"
+               "usage: {} [--analysis default|words|paper] [--cutoff HZ]... [--min-swing F] [--min-speed-swing F] [--max-mean-error DEG] [--max-error DEG] [--hold-speed DEG/S] [--paper-margin M] [--smooth-margin M] [--continuity 0|1|2] [--ends E] [--mocap DIR]\n"
+               "  --analysis A       the analysis to start from: default (hal analyze's and hal roundtrip's), words, or\n"
+               "                     paper (the duration rule alone); the options below change it (given after it)\n"
                "  --cutoff HZ        the analyzer's low-pass cutoff (default {:g}); repeat for one table each and a summary\n"
-               "  --min-swing F, --min-speed-swing F  the analyzer's artifact thresholds, in [0, 1) (defaults {:g}, {:g},\n"
-               "                     hal roundtrip's; hal analyze's are {:g}, {:g})\n"
+               "  --min-swing F, --min-speed-swing F  the analyzer's artifact thresholds, in [0, 1) (defaults {:g}, {:g})\n"
+               "  --max-mean-error DEG, --max-error DEG, --hold-speed DEG/S  the fidelity bound and the holds\n"
                "  --paper-margin M   paper synthesis margin, in (0, 0.5] (default {:.4g})\n"
                "  --smooth-margin M  smooth synthesis margin, in (0, 0.5] (default {:g})\n"
                "  --continuity N     smooth synthesis continuity (default {})\n"
                "  --ends E           smooth synthesis's track ends: rest, free-translations or free (default {})\n",
-               argv0, analyzer::LowpassOptions{}.cutoff_hz, compiler::roundtrip_analysis().segments.min_swing,
-               compiler::roundtrip_analysis().segments.min_speed_swing, analyzer::SegmentOptions{}.min_swing,
+               argv0, analyzer::LowpassOptions{}.cutoff_hz, analyzer::SegmentOptions{}.min_swing,
                analyzer::SegmentOptions{}.min_speed_swing, compiler::PaperOptions{}.margin, compiler::SmoothOptions{}.margin,
                compiler::SmoothOptions{}.continuity, compiler::ends_name(compiler::CompileOptions{}.ends));
     return 2;
@@ -315,9 +326,20 @@ int main(int argc, char** argv) {
     fs::path root = corpus::dir();
     std::vector<double> cutoffs;
     compiler::CompileOptions compile;
-    analyzer::AnalyzeOptions analysis = compiler::roundtrip_analysis();
+    analyzer::AnalyzeOptions analysis = analyzer::default_analysis();
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
+        if (a == "--analysis" && i + 1 < argc) {
+            std::string v = argv[++i];
+            if (v == "default") analysis = analyzer::default_analysis();
+            else if (v == "words") analysis = analyzer::words_analysis();
+            else if (v == "paper") analysis = analyzer::paper_segmentation();
+            else {
+                fmt::print(stderr, "--analysis: '{}' is not default, words or paper\n", v);
+                return 2;
+            }
+            continue;
+        }
         if (a == "--ends" && i + 1 < argc) {
             std::optional<compiler::Ends> ends = compiler::ends_from_name(argv[++i]);
             if (!ends) {
@@ -328,7 +350,8 @@ int main(int argc, char** argv) {
             continue;
         }
         bool numeric = a == "--cutoff" || a == "--paper-margin" || a == "--smooth-margin" || a == "--continuity" ||
-                       a == "--min-swing" || a == "--min-speed-swing";
+                       a == "--min-swing" || a == "--min-speed-swing" || a == "--max-mean-error" || a == "--max-error" ||
+                       a == "--hold-speed";
         if ((numeric || a == "--mocap") && i + 1 < argc) {
             std::string v = argv[++i];
             if (a == "--mocap") {
@@ -342,10 +365,11 @@ int main(int argc, char** argv) {
             } catch (const std::exception&) {
                 used = 0;
             }
-            bool ok = used == v.size() && std::isfinite(x);
+            bool ok = used == v.size() && !std::isnan(x) && (std::isfinite(x) || a == "--max-mean-error" || a == "--max-error");
             if (a == "--cutoff") ok = ok && x > 0;
             else if (a == "--continuity") ok = ok && (x == 0 || x == 1 || x == 2);
             else if (a == "--min-swing" || a == "--min-speed-swing") ok = ok && x >= 0 && x < 1;
+            else if (a == "--max-mean-error" || a == "--max-error" || a == "--hold-speed") ok = ok && x >= 0;
             else ok = ok && x > 0 && x <= 0.5;
             if (!ok) {
                 fmt::print(stderr, "{}: '{}' is out of range\n", a, v);
@@ -354,6 +378,9 @@ int main(int argc, char** argv) {
             if (a == "--cutoff") cutoffs.push_back(x);
             else if (a == "--min-swing") analysis.segments.min_swing = x;
             else if (a == "--min-speed-swing") analysis.segments.min_speed_swing = x;
+            else if (a == "--max-mean-error") analysis.fidelity.mean = x;
+            else if (a == "--max-error") analysis.fidelity.max = x;
+            else if (a == "--hold-speed") analysis.holds.speed = x;
             else if (a == "--paper-margin") compile.paper.margin = x;
             else if (a == "--smooth-margin") compile.smooth.margin = x;
             else compile.smooth.continuity = static_cast<int>(x);

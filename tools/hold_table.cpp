@@ -3,7 +3,7 @@
 // the eight stand-ins of the paper's Table 2 and the 20 CMU walks of
 // ../shared/mocap/README.md ("Useful sets"), every DOF, it analyses each clip
 // with hal analyze's artifact rules (analyzer::AnalyzeOptions) and with hal
-// roundtrip's (compiler::roundtrip_analysis), each with every hold speed given
+// roundtrip's (analyzer::paper_segmentation), each with every hold speed given
 // (default 0 1 2 5 10 deg/s; 0 = no holds), compiles the script back with the
 // default synthesis (smooth, compiler::CompileOptions) at the capture's rate
 // (compiler::round_trip) and prints, per analysis and hold speed:
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
         analyzer::AnalyzeOptions options;
     };
     const Analysis analyses[] = {{"hal analyze's", analyzer::AnalyzeOptions{}},
-                                 {"hal roundtrip's", compiler::roundtrip_analysis()}};
+                                 {"hal roundtrip's", analyzer::paper_segmentation()}};
     fmt::print("## hal_hold_table: {} stand-ins and {} CMU walks, every DOF; smooth synthesis; errors against the "
                "unfiltered capture\n\n",
                std::size(stand_ins), corpus::walks().size());

@@ -6,7 +6,7 @@
 //   hal_view_fk_dump IN.amc --asf IN.asf [--roundtrip] [-o OUT.csv]
 //
 // --roundtrip: the motion hal view --roundtrip shows beside the capture, made
-// the same way (compiler::round_trip with roundtrip_analysis() and the smooth
+// the same way (compiler::round_trip with analyzer::default_analysis() and the smooth
 // method, every DOF). The output is hal_fk_dump's (tests/interop/):
 //
 //   # height <skeleton_height>
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     if (roundtrip) {
         hal::analyzer::ScriptOrigin origin;
         origin.source = input;
-        hal::compiler::RoundTrip r = hal::compiler::round_trip(*motion, {}, hal::compiler::roundtrip_analysis(), {}, origin);
+        hal::compiler::RoundTrip r = hal::compiler::round_trip(*motion, {}, hal::analyzer::default_analysis(), {}, origin);
         motion = std::move(r.compiled);
     }
 

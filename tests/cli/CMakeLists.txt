@@ -228,18 +228,39 @@ hal_cli_test(compile_cannot_write ARGS compile ${src}/examples/walk.hal -o nodir
 # hal roundtrip: analyze, compile back, compare
 hal_cli_test(roundtrip_help ARGS roundtrip --help STATUS 0 STDOUT "--method.*--format")
 hal_cli_test(roundtrip_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh STATUS 0
-  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nanalysis +cutoff 4 Hz, min swing 0, min speed swing 0\nmethod +smooth, ends free-translations\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
+  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 1 deg/s\nmethod +smooth, ends free-translations\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
 hal_cli_test(roundtrip_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --method paper
   STATUS 0 STDOUT "^\\{\"file\":[^\n]*\"method\":\"paper\"[^\n]*\"dofs\":\\[\\{\"track\":\"Hips.Xposition\"")
-hal_cli_test(roundtrip_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 6 --min-swing 0.05
-  --min-speed-swing 0.6 --ends rest STATUS 0
-  STDOUT "\nanalysis +cutoff 6 Hz, min swing 0.05, min speed swing 0.6\nmethod +smooth, ends rest\n")
+hal_cli_test(roundtrip_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 6 --min-swing 0.1
+  --min-speed-swing 0.5 --max-mean-error 0.5 --max-error 3 --ends rest STATUS 0
+  STDOUT "\nanalysis +cutoff 6 Hz, min swing 0.1, min speed swing 0.5 within mean 0.5, max 3 deg, holds below 1 deg/s\nmethod +smooth, ends rest\n")
 hal_cli_test(roundtrip_json_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --ends free
-  STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":4,\"min_swing\":0,\"min_speed_swing\":0,")
-hal_cli_test(roundtrip_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 1 STATUS 0
-  STDOUT "\nanalysis +cutoff 4 Hz, min swing 0, min speed swing 0, holds below 1 deg/s\n")
-hal_cli_test(roundtrip_hold_speed_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 1 --format json
-  STATUS 0 STDOUT "\"min_speed_swing\":0,\"hold_speed\":1,")
+  STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":4,\"min_swing\":0.05,\"min_speed_swing\":0.6,\"max_mean_error\":0.25,\"max_error\":2,\"hold_speed\":1,")
+hal_cli_test(roundtrip_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 2 STATUS 0
+  STDOUT "\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 2 deg/s\n")
+hal_cli_test(roundtrip_hold_speed_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 2 --format json
+  STATUS 0 STDOUT "\"max_error\":2,\"hold_speed\":2,")
+# --words: the measures' coarser words (no bound, no holds), unless the bound or the holds are given too
+hal_cli_test(roundtrip_words ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --words STATUS 0
+  STDOUT "\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 \\(no bound: words\\)\nmethod")
+hal_cli_test(roundtrip_words_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --words --format json
+  STATUS 0 STDOUT "\"max_mean_error\":null,\"max_error\":null,\"hold_speed\":0,")
+hal_cli_test(roundtrip_words_with_holds ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --words --hold-speed 1
+  --max-error 4 STATUS 0 STDOUT "\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean inf, max 4 deg, holds below 1 deg/s\n")
+hal_cli_test(roundtrip_bad_max_error ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --max-error -1 STATUS 2
+  STDERR "^hal: error: --max-error must be 0 or more\n$")
+hal_cli_test(analyze_bad_max_mean_error ARGS analyze ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --max-mean-error nan STATUS 2
+  STDERR "^hal: error: --max-mean-error must be 0 or more\n$")
+# --script: the script the round trip measured is hal analyze's, and it checks
+add_test(NAME cli.roundtrip_script_is_analyze_output
+  COMMAND ${CMAKE_COMMAND} -DHAL=$<TARGET_FILE:hal> -DWORKDIR=${work}/roundtrip_script
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/captures/amc/step.amc -P ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip_script.cmake)
+hal_cli_test(roundtrip_script_not_hal ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --script x.txt STATUS 2
+  STDERR "^hal: error: 'x.txt': the script must be a .hal file\n$" ABSENT x.txt)
+hal_cli_test(roundtrip_writes_amc ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/amc/step.amc -o back.amc STATUS 0
+  EXISTS back.amc)
+hal_cli_test(roundtrip_amc_from_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.amc STATUS 2
+  STDERR "AMC output needs an ASF skeleton: this capture is a BVH" ABSENT back.amc)
 hal_cli_test(roundtrip_bad_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed -1 STATUS 2
   STDERR "^hal: error: --hold-speed must be 0 or more\n$")
 hal_cli_test(roundtrip_bad_min_swing ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --min-swing -1 STATUS 2
@@ -253,7 +274,7 @@ hal_cli_test(roundtrip_bad_ends ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captu
 hal_cli_test(roundtrip_writes_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.bvh STATUS 0
   EXISTS back.bvh)
 hal_cli_test(roundtrip_bad_output ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -o back.txt STATUS 2
-  STDERR "written as a .bvh file" ABSENT back.txt)
+  STDERR "^hal: error: 'back.txt': the compiled motion must be a .bvh or .amc file\n$" ABSENT back.txt)
 hal_cli_test(roundtrip_malformed ARGS roundtrip ${src}/tests/formats/bvh_nan.bvh STATUS 1 STDERR "bvh_nan.bvh:20:10: error")
 
 # hal diff: two motions of one skeleton compared (docs/error_metrics.md, "hal diff"); tests/cli/diff
@@ -784,7 +805,7 @@ if(HAL_VIEW_HAS_THREE)
     STDOUT "^motion   [^\n]*walk\\.hal: script \\(smooth\\), 529 frames at 120 fps, 21 joints, 213 atoms\n${page_line}"
     EXISTS walk.html ABSENT walk.html.hal-tmp)
   hal_cli_test(view_capture ARGS view ${swing} ${captures}/amc/step.amc -o two.html STATUS 0 STDERR "^$"
-    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints, 17 atoms\nmotion   [^\n]*step\\.amc: capture, 100 frames at 120 fps, 3 joints, 13 atoms\n${page_line}"
+    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints, 25 atoms\nmotion   [^\n]*step\\.amc: capture, 100 frames at 120 fps, 3 joints, 15 atoms\n${page_line}"
     EXISTS two.html)
   hal_cli_test(view_no_analysis ARGS view ${swing} --no-analysis -o swing.html STATUS 0
     STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\n${page_line}" EXISTS swing.html)

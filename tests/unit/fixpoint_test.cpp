@@ -3,8 +3,8 @@
 // tracks constant at their value — for every example script and for the
 // analyzer's scripts (default options, every DOF) of the 20 CMU walks listed
 // in ../shared/mocap/README.md, of the seven other stand-ins for the paper's
-// actions there and of a Bandai walk, and for hal roundtrip's scripts of the
-// 20 walks (compiler::roundtrip_analysis), with both synthesis methods
+// actions there and of a Bandai walk, and for the paper's segmentation of the
+// 20 walks (analyzer::paper_segmentation), with both synthesis methods
 // (compiler/compile.hpp, default options), compiled at the script's rate.
 //
 // The analysis used (fixpoint_options). The analyzer's filter and its swing
@@ -402,12 +402,12 @@ TEST(Fixpoint, CorpusWalksPaper) {
 // The scripts hal roundtrip makes (no swing rules: more and fainter atoms).
 TEST(Fixpoint, CorpusWalksRoundtripAnalysisSmooth) {
     HAL_REQUIRE_CORPUS();
-    walks_fixpoint(Method::smooth, roundtrip_analysis(), " (hal roundtrip's analysis)");
+    walks_fixpoint(Method::smooth, analyzer::paper_segmentation(), " (the paper's segmentation)");
 }
 
 TEST(Fixpoint, CorpusWalksRoundtripAnalysisPaper) {
     HAL_REQUIRE_CORPUS();
-    walks_fixpoint(Method::paper, roundtrip_analysis(), " (hal roundtrip's analysis)");
+    walks_fixpoint(Method::paper, analyzer::paper_segmentation(), " (the paper's segmentation)");
 }
 
 TEST(Fixpoint, CorpusOtherActionsSmooth) {

@@ -573,7 +573,7 @@ TEST(AnalyzeCorpusHolds, EveryClipWithHoldsChecks) {
     HAL_REQUIRE_CORPUS();
     std::vector<CorpusClip> clips = corpus_clips();
     ASSERT_EQ(clips.size(), 131u);
-    AnalyzeOptions analyze_default, analyze_ten, roundtrip_default = compiler::roundtrip_analysis();
+    AnalyzeOptions analyze_default, analyze_ten, roundtrip_default = analyzer::paper_segmentation();
     analyze_default.holds.speed = default_hold_speed;
     analyze_ten.holds.speed = 10;
     roundtrip_default.holds.speed = default_hold_speed;
@@ -725,7 +725,7 @@ AnalyzeOptions analyze_with_holds() {
 }
 
 AnalyzeOptions roundtrip_with_holds(double speed) {
-    AnalyzeOptions o = compiler::roundtrip_analysis();
+    AnalyzeOptions o = analyzer::paper_segmentation();
     o.holds.speed = speed;
     return o;
 }

@@ -111,9 +111,9 @@ TEST(RateDistortion, LosslessKinetologyIsTheRoundTrip) {
     Capture c("synthetic", motion(), 10000);
     Setting s;
     s.method = Method::kinetology;
-    s.kinetology.analysis = compiler::roundtrip_analysis();
+    s.kinetology.analysis = analyzer::paper_segmentation();
     Point p = measure(c, s);
-    compiler::RoundTrip r = compiler::round_trip(c.motion, {}, compiler::roundtrip_analysis(), {}, {});
+    compiler::RoundTrip r = compiler::round_trip(c.motion, {}, analyzer::paper_segmentation(), {}, {});
     EXPECT_GT(p.bytes, 0u);
     EXPECT_LT(p.bytes, r.script.size());
     EXPECT_EQ(p.error.mean_angle, r.error.mean_angle);
@@ -161,7 +161,7 @@ TEST(RateDistortion, SweepsAndLabels) {
     s.threshold = 0.5;
     EXPECT_EQ(s.label(), "threshold 0.5°");
     s.method = Method::kinetology;
-    s.kinetology.analysis = compiler::roundtrip_analysis();
+    s.kinetology.analysis = analyzer::paper_segmentation();
     s.kinetology.value_step = 0.2;
     EXPECT_EQ(s.label(), "4 Hz, swings 0/0, step 0.2°, smooth");
     EXPECT_EQ(method_name(Method::uniform_linear), "uniform-linear");
