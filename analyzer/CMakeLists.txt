@@ -2,6 +2,7 @@
 add_library(hal_analyzer
   analyze.cpp
   curves.cpp
+  cutoff.cpp
   cyclic_word.cpp
   derivatives.cpp
   dof_selection.cpp

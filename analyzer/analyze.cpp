@@ -24,9 +24,11 @@ std::string describe(const AnalyzeOptions& o) {
     std::string bound = std::isfinite(o.fidelity.mean) || std::isfinite(o.fidelity.max)
                             ? fmt::format(" while the error stays within mean {:g} deg, max {:g} deg", o.fidelity.mean, o.fidelity.max)
                             : "";
-    return fmt::format("lowpass {:g} Hz (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
+    std::string cutoff = o.cutoff.per_dof ? fmt::format("per DOF {:g} to {:g} Hz (meta cutoffs)", o.cutoff.min_hz, o.cutoff.max_hz)
+                                          : fmt::format("{:g} Hz", o.lowpass.cutoff_hz);
+    return fmt::format("lowpass {} (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
                        "of peak speed{}{}; constant when range <= {:g} deg or {:g} of height; {} decimals",
-                       o.lowpass.cutoff_hz, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
+                       cutoff, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
                        bound, holds, o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
 }
 
@@ -36,6 +38,7 @@ AnalyzeOptions default_analysis() {
     AnalyzeOptions o;
     o.holds.speed = default_hold_speed;
     o.fidelity = default_fidelity;
+    o.cutoff = default_cutoff_choice;
     return o;
 }
 
@@ -70,7 +73,11 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
     SegmentOptions segment_options = options.segments;
     segment_options.min_displacement = std::max(segment_options.min_displacement, min_segment_displacement(options.track.decimals));
     for (const Curve& curve : curves_of(motion, dofs)) {
-        std::vector<double> filtered = lowpass(curve.values, rate, options.lowpass);
+        LowpassOptions lowpass_options = options.lowpass;
+        if (options.cutoff.per_dof)
+            lowpass_options.cutoff_hz = choose_cutoff(curve.values, rate, options.lowpass.rolloff, options.cutoff);
+        result.cutoffs.push_back(lowpass_options.cutoff_hz);
+        std::vector<double> filtered = lowpass(curve.values, rate, lowpass_options);
         double tolerance = curve.dof.kind == checked::ChannelKind::rotation ? options.track.rotation_tolerance
                                                                              : options.track.translation_tolerance * height;
         bool rotation = curve.dof.kind == checked::ChannelKind::rotation;
@@ -94,6 +101,13 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
         }
         result.counts.samples += curve.values.size();
         ++result.counts.dofs;
+    }
+    if (options.cutoff.per_dof) {  // which cutoff each track was filtered with
+        std::string cutoffs;
+        for (std::size_t i = 0; i < action.tracks.size(); ++i)
+            cutoffs += fmt::format("{}{}.{} {:g}", i ? ", " : "", action.tracks[i].joint, action.tracks[i].channel,
+                                   result.cutoffs[i]);
+        script.meta.emplace_back("cutoffs", cutoffs);
     }
     script.actions.push_back(std::move(action));
     return result;

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "analyzer/curves.hpp"
+#include "analyzer/cutoff.hpp"
 #include "analyzer/lowpass.hpp"
 #include "analyzer/segments.hpp"
 #include "analyzer/track_builder.hpp"
@@ -53,16 +54,21 @@ struct AnalyzeOptions {
     TrackOptions track;          // constant-track tolerances, value precision
     HoldOptions holds;           // off by default
     FidelityOptions fidelity;    // none by default
+    CutoffChoice cutoff;         // per_dof: each DOF's cutoff from its signal (cutoff.hpp), instead of lowpass.cutoff_hz
 };
 
 // The bound default_analysis uses (docs/analyzer.md, "Fidelity": measured on
 // the corpus).
 inline constexpr FidelityOptions default_fidelity{0.25, 2.0};
 
+// The per-DOF cutoffs default_analysis uses (docs/analyzer.md, "Cutoffs":
+// measured on the corpus): from the 4 Hz the words were tuned with up to 7.
+inline constexpr CutoffChoice default_cutoff_choice{true, 4, 7, 0.5};
+
 // The one analysis of every command that writes or measures a script
-// (hal analyze, roundtrip, view, compress-bench's defaults): the filter,
-// the duration rule, the swing rules within default_fidelity, and holds
-// at default_hold_speed.
+// (hal analyze, roundtrip, view, plot, diff): each DOF's cutoff chosen
+// from its signal (default_cutoff_choice), the duration rule, the swing
+// rules within default_fidelity, and holds at default_hold_speed.
 AnalyzeOptions default_analysis();
 
 // The paper's coarser words, for the measures that compare words
@@ -92,6 +98,7 @@ struct AnalysisCounts {
 struct Analysis {
     checked::Script script;
     AnalysisCounts counts;
+    std::vector<double> cutoffs;  // Hz, per analysed DOF, in the tracks' order: the low-pass cutoff used
 };
 
 // Analyses `dofs` of `motion` (all of them when empty). Contract: the clip

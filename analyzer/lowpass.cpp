@@ -78,22 +78,36 @@ std::size_t transform_length(std::size_t n) {
 // P = 2(n-1); its spectrum is the DST-I of r[1..n-2]: coefficient k is the
 // sine with k+1 half-periods over the curve, frequency (k+1)·rate/P. The
 // DST-I is its own inverse up to the factor P.
-std::vector<double> lowpass(std::span<const double> original, double rate, const LowpassOptions& options) {
+namespace {
+
+// The detrended curve's DST-I (steps 1-2 above) in `b`, of the curve
+// continued to the transform's length n; `a` is the scratch buffer of the
+// same size.
+struct Spectrum {
+    std::size_t n = 0;        // the transform's curve length
+    double first = 0, last = 0;
+    double period = 0;        // 2(n - 1)
+    fftw_plan plan = nullptr;
+    double* a = nullptr;
+    double* b = nullptr;
+    double line(std::size_t i) const { return first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1); }
+};
+
+Spectrum spectrum(std::span<const double> original) {
     const std::size_t length = original.size();
-    if (length < 3) return {original.begin(), original.end()};
+    Spectrum s;
     // the curve, continued by point reflection about its last sample to the
     // transform's length: the mirroring the odd extension does at the ends
-    const std::size_t n = transform_length(length);
+    s.n = transform_length(length);
     thread_local std::vector<double> curve;
     curve.assign(original.begin(), original.end());
-    for (std::size_t j = 1; length + j <= n; ++j)  // n - length < length - 1 (7-smooth numbers are dense)
+    for (std::size_t j = 1; length + j <= s.n; ++j)  // n - length < length - 1 (7-smooth numbers are dense)
         curve.push_back(2 * original[length - 1] - original[length - 1 - j]);
-    const double first = curve.front(), last = curve.back();
-    auto line = [&](std::size_t i) { return first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1); };
-
-    const std::size_t size = n - 2;
-    const double period = 2.0 * static_cast<double>(n - 1);
-    fftw_plan plan = dst_plan(size);
+    s.first = curve.front();
+    s.last = curve.back();
+    const std::size_t size = s.n - 2;
+    s.period = 2.0 * static_cast<double>(s.n - 1);
+    s.plan = dst_plan(size);
     thread_local std::size_t capacity = 0;
     thread_local Buffer a, b;
     if (capacity < size) {
@@ -101,16 +115,47 @@ std::vector<double> lowpass(std::span<const double> original, double rate, const
         b = allocate(size);
         capacity = size;
     }
-    for (std::size_t j = 0; j < size; ++j) a[j] = curve[j + 1] - line(j + 1);
-    fftw_execute_r2r(plan, a.get(), b.get());
-    for (std::size_t k = 0; k < size; ++k) b[k] *= gain(static_cast<double>(k + 1) * rate / period, options) / period;
-    fftw_execute_r2r(plan, b.get(), a.get());
+    s.a = a.get();
+    s.b = b.get();
+    for (std::size_t j = 0; j < size; ++j) s.a[j] = curve[j + 1] - s.line(j + 1);
+    fftw_execute_r2r(s.plan, s.a, s.b);
+    return s;
+}
+
+}  // namespace
+
+std::vector<double> lowpass(std::span<const double> original, double rate, const LowpassOptions& options) {
+    const std::size_t length = original.size();
+    if (length < 3) return {original.begin(), original.end()};
+    Spectrum s = spectrum(original);
+    const std::size_t n = s.n, size = n - 2;
+    for (std::size_t k = 0; k < size; ++k) s.b[k] *= gain(static_cast<double>(k + 1) * rate / s.period, options) / s.period;
+    fftw_execute_r2r(s.plan, s.b, s.a);
 
     std::vector<double> result(length);
-    result[0] = first;
-    for (std::size_t j = 1; j < length && j < n - 1; ++j) result[j] = a[j - 1] + line(j);
-    if (length == n) result[n - 1] = last;
+    result[0] = s.first;
+    for (std::size_t j = 1; j < length && j < n - 1; ++j) result[j] = s.a[j - 1] + s.line(j);
+    if (length == n) result[n - 1] = s.last;
     return result;
+}
+
+std::vector<double> lowpass_residuals(std::span<const double> original, double rate, std::span<const double> cutoffs,
+                                      double rolloff) {
+    std::vector<double> rms(cutoffs.size(), 0.0);
+    if (original.size() < 3) return rms;
+    Spectrum s = spectrum(original);
+    const std::size_t size = s.n - 2;
+    for (std::size_t c = 0; c < cutoffs.size(); ++c) {
+        LowpassOptions o{cutoffs[c], rolloff};
+        double energy = 0;
+        for (std::size_t k = 0; k < size; ++k) {
+            double removed = (1 - gain(static_cast<double>(k + 1) * rate / s.period, o)) * s.b[k];
+            energy += removed * removed;
+        }
+        // Σ x² = Σ X² / P for the DST-I pair above, over the n samples (the ends are 0)
+        rms[c] = std::sqrt(energy / s.period / static_cast<double>(s.n));
+    }
+    return rms;
 }
 
 }  // namespace hal::analyzer

@@ -39,4 +39,12 @@ struct LowpassOptions {
 // as they are.
 std::vector<double> lowpass(std::span<const double> curve, double rate, const LowpassOptions& options = {});
 
+// What lowpass would take away, for each of `cutoffs` (Hz, with `rolloff`):
+// the RMS of curve - lowpass(curve), from one transform (Parseval: the
+// DST-I is orthogonal, so the energy removed is that of the gains' (1 - g)
+// share of the spectrum), over the curve as the transform sees it (continued
+// to its length, steps above). Curves of fewer than 3 samples: zeros.
+std::vector<double> lowpass_residuals(std::span<const double> curve, double rate, std::span<const double> cutoffs,
+                                      double rolloff);
+
 }  // namespace hal::analyzer

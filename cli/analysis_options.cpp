@@ -35,9 +35,12 @@ bool non_negative(double v) { return !std::isnan(v) && v >= 0; }
 void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
     const analyzer::AnalyzeOptions defaults = analyzer::default_analysis();
     analyzer::AnalyzeOptions& a = o.analysis;
-    sub->add_option("--cutoff", a.lowpass.cutoff_hz,
-                    fmt::format("Low-pass cutoff: frequencies kept entirely (default: {})", defaults.lowpass.cutoff_hz))
-        ->type_name("HZ");
+    o.cutoff_given =
+        sub->add_option("--cutoff", a.lowpass.cutoff_hz,
+                        fmt::format("Low-pass cutoff, one for every DOF: frequencies kept entirely (default: each DOF's "
+                                    "own,\nfrom {:g} to {:g} Hz, by residual analysis)",
+                                    defaults.cutoff.min_hz, defaults.cutoff.max_hz))
+            ->type_name("HZ");
     sub->add_option("--rolloff", a.lowpass.rolloff,
                     fmt::format("Width of the filter's transition above the cutoff, as a fraction of it "
                                 "(default: {})",
@@ -70,9 +73,9 @@ void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
                                               defaults.fidelity.max))
                       ->type_name("DEG");
     sub->add_flag("--words", o.words,
-                  "The paper's coarser words, as the measures use them: every movement the two rules call noise\n"
-                  "is removed whatever it costs, and no holds (unless --max-mean-error, --max-error or\n"
-                  "--hold-speed is given too)");
+                  "The paper's coarser words, as the measures use them: one cutoff (4 Hz), every movement the\n"
+                  "two rules call noise removed whatever it costs, and no holds (unless --max-mean-error,\n"
+                  "--max-error or --hold-speed is given too)");
     o.hold_given =
         sub->add_option("--hold-speed", a.holds.speed,
                         fmt::format("A DOF slower than this for at least --min-atom is at rest: a hold, H (notation 2).\n"
@@ -91,8 +94,10 @@ void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
 
 std::string finish_analysis_options(AnalysisOptions& o) {
     analyzer::AnalyzeOptions& a = o.analysis;
+    if (o.cutoff_given->count()) a.cutoff.per_dof = false;
     if (o.words) {
         const analyzer::AnalyzeOptions words = analyzer::words_analysis();
+        a.cutoff = words.cutoff;
         if (!o.mean_given->count()) a.fidelity.mean = words.fidelity.mean;
         if (!o.max_given->count()) a.fidelity.max = words.fidelity.max;
         if (!o.hold_given->count()) a.holds.speed = words.holds.speed;
@@ -116,11 +121,12 @@ std::string finish_analysis_options(AnalysisOptions& o) {
 }
 
 std::string analysis_summary(const analyzer::AnalyzeOptions& a) {
+    const std::string cutoff = a.cutoff.per_dof ? fmt::format("cutoff per DOF {:g}-{:g} Hz", a.cutoff.min_hz, a.cutoff.max_hz)
+                                                : fmt::format("cutoff {:g} Hz", a.lowpass.cutoff_hz);
     std::string bound = std::isfinite(a.fidelity.mean) || std::isfinite(a.fidelity.max)
                             ? fmt::format(" within mean {:g}, max {:g} deg", a.fidelity.mean, a.fidelity.max)
                             : " (no bound: words)";
-    return fmt::format("cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}{}", a.lowpass.cutoff_hz,
-                       a.segments.min_swing, a.segments.min_speed_swing, bound,
+    return fmt::format("{}, min swing {:g}, min speed swing {:g}{}{}", cutoff, a.segments.min_swing, a.segments.min_speed_swing, bound,
                        a.holds.speed > 0 ? fmt::format(", holds below {:g} deg/s", a.holds.speed) : "");
 }
 

@@ -17,7 +17,7 @@ struct AnalysisOptions {
     std::string min_atom;  // DURATION; analysis.segments' when not given
     bool words = false;
     // set by add_analysis_options: whether the bound and the holds were given
-    CLI::Option *mean_given = nullptr, *max_given = nullptr, *hold_given = nullptr;
+    CLI::Option *cutoff_given = nullptr, *mean_given = nullptr, *max_given = nullptr, *hold_given = nullptr;
 };
 
 // Adds --cutoff, --rolloff, --min-atom, --min-swing, --min-speed-swing,
@@ -25,8 +25,9 @@ struct AnalysisOptions {
 // --decimals to `sub`, bound to `options` (which must outlive it).
 void add_analysis_options(CLI::App* sub, AnalysisOptions& options);
 
-// After parsing: applies --words (the bound and the holds off, unless given)
-// and --min-atom, and checks every value. Returns the problem ("--cutoff
+// After parsing: applies --cutoff (one cutoff for every DOF instead of
+// each DOF's own), --words (the bound, the holds and the per-DOF cutoffs
+// off, unless given) and --min-atom, and checks every value. Returns the problem ("--cutoff
 // must be above 0"), or an empty string when the options are usable.
 std::string finish_analysis_options(AnalysisOptions& options);
 

@@ -55,7 +55,7 @@ void print_json_report(const RoundtripOptions& o, const runtime::Motion& capture
                    {"rate", capture.clip.rate()},
                    {"method", o.method},
                    {"ends", o.ends},
-                   {"cutoff", o.analysis().lowpass.cutoff_hz},
+                   {"cutoff", o.analysis().cutoff.per_dof ? Json("per DOF") : Json(o.analysis().lowpass.cutoff_hz)},
                    {"min_swing", o.analysis().segments.min_swing},
                    {"min_speed_swing", o.analysis().segments.min_speed_swing},
                    {"max_mean_error", o.analysis().fidelity.mean},
@@ -66,6 +66,7 @@ void print_json_report(const RoundtripOptions& o, const runtime::Motion& capture
                    {"atoms", r.total_atoms},
                    {"atoms_per_dof_second", r.atoms_per_dof_second()}};
     add_error_json(report, r.error, &r.atoms);
+    for (std::size_t i = 0; i < report["dofs"].size() && i < r.cutoffs.size(); ++i) report["dofs"][i]["cutoff"] = r.cutoffs[i];
     if (problems.count()) add_problems(report, problems.objects());  // -o could not be written
     print_json(report);
 }

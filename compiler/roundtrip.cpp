@@ -23,6 +23,7 @@ RoundTrip round_trip(const runtime::Motion& capture, std::span<const analyzer::D
     analyzer::Analysis a = analyzer::analyze(capture, dofs, analysis, origin);
     r.script = write_script(a.script);
     r.total_atoms = a.counts.atoms;
+    r.cutoffs = a.cutoffs;
     const runtime::Clip& clip = capture.clip;
     r.seconds = static_cast<double>(clip.frames - 1) * clip.frame_time;
 

@@ -18,6 +18,7 @@ struct RoundTrip {
     runtime::Motion compiled;           // the script compiled back, at the capture's rate
     metrics::MotionError error;         // error.dofs in the analysed DOFs' order
     std::vector<std::size_t> atoms;     // per analysed DOF, 0 for a constant track
+    std::vector<double> cutoffs;        // per analysed DOF: the low-pass cutoff it was filtered with (Hz)
     std::size_t total_atoms = 0;
     double seconds = 0;                 // the clip's duration, (frames - 1) / rate
     double atoms_per_dof_second() const;

@@ -59,6 +59,7 @@ add_executable(hal_unit_tests
   unit/script_writer_test.cpp
   unit/segments_test.cpp
   unit/fidelity_test.cpp
+  unit/cutoff_test.cpp
   unit/selectivity_test.cpp
   unit/skeleton_check_test.cpp
   unit/smooth_synthesis_test.cpp

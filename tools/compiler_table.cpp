@@ -190,11 +190,15 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
     auto same = [&](const analyzer::AnalyzeOptions& o) {
         return cutoff == o.lowpass.cutoff_hz && analysis.segments.min_swing == o.segments.min_swing &&
                analysis.segments.min_speed_swing == o.segments.min_speed_swing &&
+               analysis.cutoff.per_dof == o.cutoff.per_dof && analysis.cutoff.max_hz == o.cutoff.max_hz &&
                analysis.fidelity.mean == o.fidelity.mean && analysis.fidelity.max == o.fidelity.max &&
                analysis.holds.speed == o.holds.speed;
     };
     const bool bounded = std::isfinite(analysis.fidelity.mean) || std::isfinite(analysis.fidelity.max);
-    fmt::print("### Analyzer cutoff {:g} Hz, min swing {:g}, min speed swing {:g}{}, hold speed {:g} deg/s{}\n\n", cutoff,
+    fmt::print("### Analyzer cutoff {}, min swing {:g}, min speed swing {:g}{}, hold speed {:g} deg/s{}\n\n",
+               analysis.cutoff.per_dof
+                   ? fmt::format("per DOF {:g}-{:g} Hz", analysis.cutoff.min_hz, analysis.cutoff.max_hz)
+                   : fmt::format("{:g} Hz", cutoff),
                analysis.segments.min_swing, analysis.segments.min_speed_swing,
                bounded ? fmt::format(" within mean {:g} deg, max {:g} deg", analysis.fidelity.mean, analysis.fidelity.max)
                        : std::string(),
@@ -236,7 +240,9 @@ Summary run_table(const std::vector<Loaded>& clips, double cutoff, analyzer::Ana
         for (std::size_t i = 0; i < curves.size(); ++i) {
             if (curves[i].dof.kind != checked::ChannelKind::rotation) continue;
             const checked::Track& t = a.script.actions.front().tracks[i];
-            std::vector<double> f = analyzer::lowpass(curves[i].values, c.motion.clip.rate(), analysis.lowpass);
+            analyzer::LowpassOptions lowpass = analysis.lowpass;
+            lowpass.cutoff_hz = a.cutoffs[i];  // the one the analysis chose (per DOF, or the one cutoff)
+            std::vector<double> f = analyzer::lowpass(curves[i].values, c.motion.clip.rate(), lowpass);
             for (std::size_t k = 0; k < f.size(); ++k)
                 filtered_sum += std::abs(curves[i].values[k] - (t.form == checked::TrackForm::constant ? t.initial : f[k]));
             filtered_n += f.size();
@@ -329,6 +335,14 @@ int main(int argc, char** argv) {
     analyzer::AnalyzeOptions analysis = analyzer::default_analysis();
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
+        if (a == "--per-dof-cutoff") {
+            analysis.cutoff.per_dof = true;
+            continue;
+        }
+        if (a == "--max-cutoff" && i + 1 < argc) {
+            analysis.cutoff.max_hz = std::stod(argv[++i]);
+            continue;
+        }
         if (a == "--analysis" && i + 1 < argc) {
             std::string v = argv[++i];
             if (v == "default") analysis = analyzer::default_analysis();
@@ -375,7 +389,7 @@ int main(int argc, char** argv) {
                 fmt::print(stderr, "{}: '{}' is out of range\n", a, v);
                 return 2;
             }
-            if (a == "--cutoff") cutoffs.push_back(x);
+            if (a == "--cutoff") cutoffs.push_back(x), analysis.cutoff.per_dof = false;
             else if (a == "--min-swing") analysis.segments.min_swing = x;
             else if (a == "--min-speed-swing") analysis.segments.min_speed_swing = x;
             else if (a == "--max-mean-error") analysis.fidelity.mean = x;

@@ -228,16 +228,16 @@ hal_cli_test(compile_cannot_write ARGS compile ${src}/examples/walk.hal -o nodir
 # hal roundtrip: analyze, compile back, compare
 hal_cli_test(roundtrip_help ARGS roundtrip --help STATUS 0 STDOUT "--method.*--format")
 hal_cli_test(roundtrip_bvh ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh STATUS 0
-  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 1 deg/s\nmethod +smooth, ends free-translations\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
+  STDOUT "^file +[^\n]*swing.bvh \\(120 frames at 120 fps, 9 DOFs analysed\\)\nanalysis +cutoff per DOF 4-7 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 1 deg/s\nmethod +smooth, ends free-translations\nscript +[0-9]+ bytes, [^\n]*\natoms +[0-9]+ [^\n]*\nangles +mean [0-9.]+ deg, max [0-9.]+ deg\npositions +mean")
 hal_cli_test(roundtrip_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --method paper
   STATUS 0 STDOUT "^\\{\"file\":[^\n]*\"method\":\"paper\"[^\n]*\"dofs\":\\[\\{\"track\":\"Hips.Xposition\"")
 hal_cli_test(roundtrip_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --cutoff 6 --min-swing 0.1
   --min-speed-swing 0.5 --max-mean-error 0.5 --max-error 3 --ends rest STATUS 0
   STDOUT "\nanalysis +cutoff 6 Hz, min swing 0.1, min speed swing 0.5 within mean 0.5, max 3 deg, holds below 1 deg/s\nmethod +smooth, ends rest\n")
 hal_cli_test(roundtrip_json_options ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --format json --ends free
-  STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":4,\"min_swing\":0.05,\"min_speed_swing\":0.6,\"max_mean_error\":0.25,\"max_error\":2,\"hold_speed\":1,")
+  STATUS 0 STDOUT "\"method\":\"smooth\",\"ends\":\"free\",\"cutoff\":\"per DOF\",\"min_swing\":0.05,\"min_speed_swing\":0.6,\"max_mean_error\":0.25,\"max_error\":2,\"hold_speed\":1,")
 hal_cli_test(roundtrip_hold_speed ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 2 STATUS 0
-  STDOUT "\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 2 deg/s\n")
+  STDOUT "\nanalysis +cutoff per DOF 4-7 Hz, min swing 0.05, min speed swing 0.6 within mean 0.25, max 2 deg, holds below 2 deg/s\n")
 hal_cli_test(roundtrip_hold_speed_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/rest.bvh --hold-speed 2 --format json
   STATUS 0 STDOUT "\"max_error\":2,\"hold_speed\":2,")
 # --words: the measures' coarser words (no bound, no holds), unless the bound or the holds are given too
@@ -403,7 +403,7 @@ function(hal_analyze_steps name)
 endfunction()
 
 hal_cli_test(analyze_help ARGS analyze --help STATUS 0
-  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*  hip-flexion .*--cutoff HZ[^\n]*\\(default: [0-9.]+\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--hold-speed DEG/S +A DOF slower than this for at least --min-atom is at rest: a hold, H \\(notation 2\\).*0: no holds, a notation 1 script \\(default: 1\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
+  STDOUT "-o,--output OUT.*--list FILE.*--asf FILE.*--rate FPS.*--dof SELECTION.*  all .*  rotations .*  lower-body .*  upper-body .*  hip-flexion .*--cutoff HZ[^)]*default: each DOF's own,[^)]*from 4 to 7 Hz, by residual analysis\\).*--rolloff F.*--min-atom DURATION.*\\(default: [0-9.]+(ms|f)\\).*--hold-speed DEG/S +A DOF slower than this for at least --min-atom is at rest: a hold, H \\(notation 2\\).*0: no holds, a notation 1 script \\(default: 1\\).*--constant-below DEG.*--decimals N.*-j,--jobs N.*-q,--quiet.*Exit status: 0 success, 1 an input has problems \\(reported file:line:col\\), 2 usage or I/O error\\.")
 hal_cli_test(analyze_listed_in_help ARGS --help STATUS 0 STDOUT "Subcommands:.*analyze")
 hal_cli_test(analyze_bvh_stdout ARGS analyze ${swing} STATUS 0 STDERR "^$"
   STDOUT "^hal 1\nrate 120\nskeleton \"[^\"]*tests/cli/captures/swing.bvh\"\nmeta source \"${swing}\"\n.*\naction swing\n  Hips\\.Xposition .*\n  LeftKnee\\.Xrotation [^\n]*\\| [BGRY] .*\nend\n$")
@@ -500,7 +500,7 @@ set(cycles ${CMAKE_CURRENT_SOURCE_DIR}/cycles)
 hal_cli_test(analyze_cycles_help ARGS analyze --help STATUS 0
   STDOUT "--cycles +A periodic capture \\(a walk\\) as one cycle and its repetition.*--cycle-dof DOF.*default: hip-flexion.*--cycles needs at least two cycles")
 hal_cli_test(analyze_cycles ARGS analyze ${cycles}/walk.amc --cycles --cycle-dof lfemur.rx STATUS 0 STDERR "^$"
-  STDOUT "^hal 2\nrate 120\nskeleton \"[^\"]*tests/cli/cycles/walk\\.asf\"\nmeta source [^\n]*\nmeta analysis [^\n]*\nmeta cycles \"4 cycles between the minima of lfemur\\.rx \\(frames 30 150 270 390 510\\): 4 played as the representative, 0 written out; 4 of 10 DOFs cyclic, the others flat\"\n\naction walk\n  play lead_in\n  then cycle repeat 4\n  then tail\n  root\\.tx +=[^\n]*\n  root\\.tz +0 \\| B 599f [^\n]*\n.*\nend\n\naction lead_in\n  root\\.ty .*\nend\n\naction cycle\n  root\\.ty .*\n  lfemur\\.rx +-30 \\| B 30f +\\+25  G 30f +\\+25  R 30f +-25  Y 30f +-25\n.*\nend\n\naction tail\n.*\nend\n$")
+  STDOUT "^hal 2\nrate 120\nskeleton \"[^\"]*tests/cli/cycles/walk\\.asf\"\nmeta source [^\n]*\nmeta analysis [^\n]*\nmeta cutoffs [^\n]*\nmeta cycles \"4 cycles between the minima of lfemur\\.rx \\(frames 30 150 270 390 510\\): 4 played as the representative, 0 written out; 4 of 10 DOFs cyclic, the others flat\"\n\naction walk\n  play lead_in\n  then cycle repeat 4\n  then tail\n  root\\.tx +=[^\n]*\n  root\\.tz +0 \\| B 599f [^\n]*\n.*\nend\n\naction lead_in\n  root\\.ty .*\nend\n\naction cycle\n  root\\.ty .*\n  lfemur\\.rx +-30 \\| B 30f +\\+25  G 30f +\\+25  R 30f +-25  Y 30f +-25\n.*\nend\n\naction tail\n.*\nend\n$")
 hal_analyze_steps(analyze_cycles_check_and_expand MODE expand INPUTS ${cycles}/walk.amc OUTPUT walk.hal EXTRA --cycles
   --cycle-dof lfemur.rx)
 hal_cli_test(analyze_cycles_other_dof ARGS analyze ${cycles}/walk.amc --cycles --cycle-dof lfemur.ry STATUS 0
@@ -811,10 +811,10 @@ if(HAL_VIEW_HAS_THREE)
     STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\n${page_line}" EXISTS swing.html)
   # the round trip's figures are hal roundtrip's (one metrics unit)
   hal_cli_test(view_roundtrip ARGS view ${swing} --roundtrip -o rt.html STATUS 0
-    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\nmotion   [^\n]*swing\\.bvh \\(round trip\\): reconstruction \\(smooth\\), 120 frames at 120 fps, 2 joints, [0-9]+ atoms; round trip: mean 0\\.005 deg, max 0\\.137 deg, joint positions mean 0\\.0671% of the size\n${page_line}"
+    STDOUT "^motion   [^\n]*swing\\.bvh: capture, 120 frames at 120 fps, 2 joints\nmotion   [^\n]*swing\\.bvh \\(round trip\\): reconstruction \\(smooth\\), 120 frames at 120 fps, 2 joints, [0-9]+ atoms; round trip: mean 0\\.005 deg, max 0\\.138 deg, joint positions mean 0\\.0671% of the size\n${page_line}"
     EXISTS rt.html)
   hal_cli_test(view_roundtrip_matches_roundtrip ARGS roundtrip ${swing} STATUS 0
-    STDOUT "angles +mean 0\\.005 deg, max 0\\.137 deg")
+    STDOUT "angles +mean 0\\.005 deg, max 0\\.138 deg")
   hal_cli_test(view_action ARGS view ${src}/examples/sequence.hal --action wave_standing -o wave.html STATUS 0
     STDOUT "^motion   [^\n]*sequence\\.hal: script \\(smooth\\), [0-9]+ frames at 120 fps, 21 joints, [0-9]+ atoms\n${page_line}"
     EXISTS wave.html)
