@@ -8,7 +8,7 @@
 //
 // Here: R(f) on a grid of `step` Hz from min_hz (lowpass_residuals: one
 // transform for all of them); the noise line fitted by least squares to R
-// over [rate / 6, rate / 3] (the upper two thirds of the band below the
+// at 11 points evenly spread over [rate / 6, rate / 3] (the upper two thirds of the band below the
 // Nyquist frequency's two thirds, where a capture at 120 fps has no
 // movement left); a curve whose line meets 0 or below at f = 0 (no noise
 // measurable) gets max_hz.

@@ -2,6 +2,7 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <map>
@@ -145,13 +146,22 @@ std::vector<double> lowpass_residuals(std::span<const double> original, double r
     if (original.size() < 3) return rms;
     Spectrum s = spectrum(original);
     const std::size_t size = s.n - 2;
+    // above[k]: the energy of coefficients k.. (removed whole by any gain of 0 there)
+    std::vector<double> above(size + 1, 0.0);
+    for (std::size_t k = size; k-- > 0;) above[k] = above[k + 1] + s.b[k] * s.b[k];
+    auto frequency = [&](std::size_t k) { return static_cast<double>(k + 1) * rate / s.period; };
     for (std::size_t c = 0; c < cutoffs.size(); ++c) {
-        LowpassOptions o{cutoffs[c], rolloff};
+        const LowpassOptions o{cutoffs[c], rolloff};
+        const double stop = o.cutoff_hz * (1 + o.rolloff);
+        // coefficients up to the cutoff are kept (gain 1), from the stop band on removed (gain 0)
+        std::size_t k = static_cast<std::size_t>(std::max(0.0, std::floor(o.cutoff_hz * s.period / rate) - 1));
+        while (k < size && frequency(k) <= o.cutoff_hz) ++k;
         double energy = 0;
-        for (std::size_t k = 0; k < size; ++k) {
-            double removed = (1 - gain(static_cast<double>(k + 1) * rate / s.period, o)) * s.b[k];
+        for (; k < size && frequency(k) < stop; ++k) {
+            double removed = (1 - gain(frequency(k), o)) * s.b[k];
             energy += removed * removed;
         }
+        energy += above[k];
         // Σ x² = Σ X² / P for the DST-I pair above, over the n samples (the ends are 0)
         rms[c] = std::sqrt(energy / s.period / static_cast<double>(s.n));
     }
