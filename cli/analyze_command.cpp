@@ -339,6 +339,7 @@ void add_analyze_command(CLI::App& app, int& status) {
         ->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")
         ->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate,
                                         "Frame rate to use instead of the input's (AMC: 120 by default)")
                             ->type_name("FPS");

@@ -377,6 +377,7 @@ void add_compress_bench_command(CLI::App& app, int& status) {
     sub->add_option("-o,--output", options->output, "Write the report here (default: standard output)")->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")
         ->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")
                             ->type_name("FPS");
     sub->add_option("--plots", options->plots,

@@ -50,6 +50,7 @@ void add_convert_command(CLI::App& app, int& status) {
     sub->add_option("input", options->input, "A .bvh or .amc file")->required()->type_name("FILE");
     sub->add_option("-o,--output", options->output, "The .bvh or .amc file to write")->required()->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")->type_name("FPS");
     sub->footer("BVH output follows the profile every consumer loads: one root with position channels, three\n"
                 "rotation channels per joint, plain unique names. The output is written whole or not at all.\n"

@@ -122,6 +122,7 @@ void add_info_command(CLI::App& app, int& status) {
     CLI::App* sub = app.add_subcommand("info", "Describe a capture: skeleton, channels, frames, rate, duration");
     sub->add_option("file", options->file, "A .bvh, .asf or .amc file")->required()->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC file (default: the .asf beside it)")->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the file's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--format", options->format, "Output: text or json")->check(CLI::IsMember({"text", "json"}));
     sub->footer("height: the rest pose's extent along Y, the up axis; span: its largest extent across (X or Z),\n"

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -79,6 +80,34 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
     return load_motion(path, options, status, problems);
 }
 
+void add_skip_option(CLI::App* sub, LoadOptions& options) {
+    sub->add_option("--skip", options.skip,
+                    "Drop the first N frames of every capture (default: 0; CMU's daz-friendly BVHs start with an\n"
+                    "extra frame: --skip 1)")
+        ->type_name("N");
+}
+
+namespace {
+
+// Drops the frames LoadOptions::skip asks for; false (reported) when none would be left.
+bool skip_frames(Loaded& loaded, const std::string& path, const LoadOptions& options, Problems& reports) {
+    runtime::Clip& clip = loaded.motion.clip;
+    const std::size_t skip = options.skip.value_or(0);
+    if (skip == 0) return true;
+    if (skip >= clip.frames) {
+        reports.error(fmt::format("'{}' has {} frame{}: --skip {} leaves none", path, clip.frames,
+                                  clip.frames == 1 ? "" : "s", skip),
+                      path);
+        return false;
+    }
+    if (!clip.values.empty())
+        clip.values.erase(clip.values.begin(), clip.values.begin() + static_cast<std::ptrdiff_t>(skip * clip.channels));
+    clip.frames -= skip;
+    return true;
+}
+
+}  // namespace
+
 std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& options, int& status, Problems& reports) {
     status = status_usage;
     std::optional<Format> format = format_of(path);
@@ -101,6 +130,10 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !motion) return std::nullopt;
         loaded.motion = std::move(*motion);
+        if (!skip_frames(loaded, path, options, reports)) {
+            status = status_usage;
+            return std::nullopt;
+        }
         status = status_ok;
         return loaded;
     }
@@ -135,6 +168,10 @@ std::optional<Loaded> load_motion(const std::string& path, const LoadOptions& op
         status = status_diagnostics;
         if (!report(reports, *source, diagnostics) || !clip) return std::nullopt;
         loaded.motion.clip = std::move(*clip);
+        if (!skip_frames(loaded, path, options, reports)) {
+            status = status_usage;
+            return std::nullopt;
+        }
     }
     status = status_ok;
     return loaded;

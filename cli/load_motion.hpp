@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/problems.hpp"
 #include "runtime/clip.hpp"
 
@@ -17,7 +19,11 @@ struct LoadOptions {
     std::string asf;              // the skeleton of an AMC; found beside it when empty
     std::optional<double> rate;   // overrides the file's rate (AMC: default 120)
     bool keep_values = true;      // false: the motion is checked whole but its values are not kept (hal info)
+    // Frames dropped at the start of the capture (--skip N; CMU's
+    // daz-friendly BVHs put an extra frame first, README of the corpus).
+    std::optional<std::size_t> skip;
 };
+
 
 enum class Format { bvh, asf, amc };
 
@@ -47,6 +53,9 @@ std::string rate_problem(double rate);
 // per second ("--cutoff 100 Hz is not below the Nyquist frequency of
 // 'x.bvh', 60 Hz at 120 fps: it would filter nothing"), or an empty string.
 std::string cutoff_problem(double cutoff_hz, double rate, const std::string& input);
+
+// Adds --skip N (LoadOptions::skip) to a command that reads captures.
+void add_skip_option(CLI::App* sub, LoadOptions& options);
 
 // The format a path's extension names (any case), if any.
 std::optional<Format> format_of(const std::string& path);

@@ -298,6 +298,7 @@ void add_ring_options(CLI::App* sub, RingArguments& ring, LoadOptions& load) {
         ->type_name("R");
     sub->add_option("--height", ring.height, "The cameras' height above the box's centre (default: 0)")->type_name("H");
     sub->add_option("--asf", load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
+    add_skip_option(sub, load);
 }
 
 constexpr const char* exit_footer = "Exit status: 0 success, 1 the input has problems, 2 usage or I/O error.";

@@ -32,7 +32,6 @@ struct TableCommandOptions {
     std::vector<std::string> inputs;
     std::string list, table, figure, dofs = "all", cycle_dof = "hip-flexion";  // figure: -o
     bool whole = false;
-    std::size_t skip = 0;  // frames dropped at the start of every input
     LoadOptions load;
     measures::GaitCycleOptions cycle;
 };
@@ -61,14 +60,9 @@ std::optional<Performances> load_all(const TableCommandOptions& o, int& status) 
         std::optional<Loaded> loaded = load_motion(path, o.load, status);
         if (!loaded) return std::nullopt;
         runtime::Clip& clip = loaded->motion.clip;
-        if (o.skip > 0 && loaded->format != Format::asf) {
-            std::size_t drop = std::min(o.skip, clip.frames);
-            clip.values.erase(clip.values.begin(), clip.values.begin() + static_cast<std::ptrdiff_t>(drop * clip.channels));
-            clip.frames -= drop;
-        }
         if (loaded->format == Format::asf || clip.frames < 2) {
             render_plain_error(std::cerr, fmt::format("'{}' has no motion to measure (at least 2 frames{})", path,
-                                                      o.skip ? fmt::format(" after --skip {}", o.skip) : ""));
+                                                      o.load.skip.value_or(0) ? fmt::format(" after --skip {}", *o.load.skip) : ""));
             status = loaded->format == Format::asf ? status_usage : status_diagnostics;
             return std::nullopt;
         }
@@ -208,6 +202,7 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
     sub->add_option("--list", o.list, "Also the captures a file lists, one path a line ('#' starts a comment)")
         ->type_name("FILE");
     sub->add_option("--asf", o.load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")->type_name("FILE");
+    add_skip_option(sub, o.load);
     sub->add_option("--dof", o.dofs, "The DOFs compared, as for hal analyze (default: all)")->type_name("SELECTION");
     sub->add_option("--cycle-dof", o.cycle_dof, "The curve whose extrema mark the gait cycle (default: hip-flexion, the left hip's flexion\n"
                     "found from the skeleton: lfemur.rx for CMU's ASF, lThigh.Xrotation for its daz BVHs)")
@@ -219,9 +214,6 @@ void add_table_options(CLI::App* sub, TableCommandOptions& o) {
     sub->add_option("--longest-cycle", o.cycle.longest, fmt::format("Longest cycle searched, seconds (default: {:g})",
                                                                     measures::GaitCycleOptions{}.longest))
         ->type_name("S");
-    sub->add_option("--skip", o.skip,
-                    "Drop the first N frames of every input (CMU's daz-friendly BVHs start with a T-pose frame)")
-        ->type_name("N");
     sub->add_option("--table", o.table, "Write the table here (default: standard output)")->type_name("FILE");
 }
 

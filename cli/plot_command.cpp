@@ -248,6 +248,7 @@ void add_plot_command(CLI::App& app, int& status) {
         ->check(CLI::IsMember({"rest", "free-translations", "free"}));
     sub->add_option("--asf", options->load.asf, "An AMC capture's skeleton (default: the .asf beside it)")
         ->type_name("FILE");
+    add_skip_option(sub, options->load);
     sub->add_option("--rate", options->rate,
                     "A capture's frame rate (overrides the file's; AMC: 120 by default); a script's sampling rate\n"
                     "(default: the script's)")

@@ -170,6 +170,7 @@ void add_roundtrip_command(CLI::App& app, int& status) {
     sub->add_option("--script", options->script, "Also write the script it measured to this .hal file")
         ->type_name("FILE");
     sub->add_option("--asf", options->load.asf, "The skeleton of an AMC input (default: the .asf beside it)")->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate to use instead of the input's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--method", options->method, "Synthesis: smooth (default) or paper")->check(CLI::IsMember({"paper", "smooth"}));
     sub->add_option("--dof", options->dofs, "DOFs to analyse (as for hal analyze; default: all)")->type_name("SELECTION");

@@ -183,6 +183,7 @@ void add_view_command(CLI::App& app, int& status) {
         ->check(CLI::IsMember({"paper", "smooth"}));
     sub->add_option("--action", options->action, "The action of scripts to show (default: each script's first)")->type_name("NAME");
     sub->add_option("--asf", options->load.asf, "The skeleton of AMC inputs (default: the .asf beside each)")->type_name("FILE");
+    add_skip_option(sub, options->load);
     CLI::Option* rate = sub->add_option("--rate", options->rate, "Frame rate of captures instead of the file's (AMC: 120 by default)")->type_name("FPS");
     sub->add_option("--title", options->title, "The page's title (default: the files' names)");
     sub->footer("Captures are analysed with hal analyze's defaults for their timeline (unless --no-analysis);\n"

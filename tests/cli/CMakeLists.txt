@@ -692,8 +692,18 @@ hal_cli_test(compress_bench_plots ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR
   --plot-format png -o report.md STATUS 0 EXISTS curves/swing.png)
 hal_cli_test(compress_bench_bad_plot_format ARGS compress-bench ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh -q
   --plots curves --plot-format pdf STATUS 2 STDERR "--plot-format: pdf not in \\{svg,png\\}" ABSENT curves)
-hal_cli_test(measure_selectivity_skip_all ARGS measure selectivity ${captures}/swing.bvh --whole --skip 200 STATUS 1
-  STDERR "^hal: error: '[^']*swing\\.bvh' has no motion to measure \\(at least 2 frames after --skip 200\\)\n$")
+hal_cli_test(measure_selectivity_skip_all ARGS measure selectivity ${captures}/swing.bvh --whole --skip 200 STATUS 2
+  STDERR "^hal: error: '[^']*swing\\.bvh' has 120 frames: --skip 200 leaves none\n$")
+hal_cli_test(measure_selectivity_skip_to_one ARGS measure selectivity ${captures}/swing.bvh --whole --skip 119 STATUS 1
+  STDERR "^hal: error: '[^']*swing\\.bvh' has no motion to measure \\(at least 2 frames after --skip 119\\)\n$")
+# --skip N: every command that reads captures drops the first N frames (issue 14, item 5)
+hal_cli_test(info_skip ARGS info ${captures}/swing.bvh --skip 20 STATUS 0 STDOUT "\nframes    100\n")
+hal_cli_test(info_skip_amc ARGS info ${captures}/amc/step.amc --skip 10 STATUS 0 STDOUT "\nframes    90\n")
+hal_cli_test(roundtrip_skip ARGS roundtrip ${captures}/swing.bvh --skip 20 STATUS 0 STDOUT "^file +[^\n]*swing\\.bvh \\(100 frames at 120 fps")
+hal_cli_test(analyze_skip_all ARGS analyze ${captures}/swing.bvh --skip 120 -o s.hal STATUS 2 STDOUT "^$"
+  STDERR "^hal: error: '[^']*swing\\.bvh' has 120 frames: --skip 120 leaves none\n$" ABSENT s.hal)
+hal_cli_test(convert_skip ARGS convert ${captures}/swing.bvh --skip 20 -o short.bvh STATUS 0 EXISTS short.bvh)
+hal_cli_test(skip_not_a_number ARGS plot ${captures}/swing.bvh --skip -1 -o p.svg STATUS 2 ABSENT p.svg)
 hal_cli_test(measure_selectivity_figure ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
   --dof Hips.Xrotation -o atoms.png --table sel.md STATUS 0 EXISTS atoms.png sel.md)
 hal_cli_test(measure_selectivity_figure_rates ARGS measure selectivity ${captures}/swing.bvh ${captures}/sway.bvh --whole
