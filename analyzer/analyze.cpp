@@ -51,6 +51,12 @@ AnalyzeOptions paper_segmentation() {
     return o;
 }
 
+LowpassOptions lowpass_for(std::span<const double> curve, double rate, const AnalyzeOptions& options) {
+    LowpassOptions o = options.lowpass;
+    if (options.cutoff.per_dof) o.cutoff_hz = choose_cutoff(curve, rate, o.rolloff, options.cutoff);
+    return o;
+}
+
 Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const AnalyzeOptions& options,
                  const ScriptOrigin& origin) {
     std::vector<Dof> every;
@@ -73,9 +79,7 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
     SegmentOptions segment_options = options.segments;
     segment_options.min_displacement = std::max(segment_options.min_displacement, min_segment_displacement(options.track.decimals));
     for (const Curve& curve : curves_of(motion, dofs)) {
-        LowpassOptions lowpass_options = options.lowpass;
-        if (options.cutoff.per_dof)
-            lowpass_options.cutoff_hz = choose_cutoff(curve.values, rate, options.lowpass.rolloff, options.cutoff);
+        const LowpassOptions lowpass_options = lowpass_for(curve.values, rate, options);
         result.cutoffs.push_back(lowpass_options.cutoff_hz);
         std::vector<double> filtered = lowpass(curve.values, rate, lowpass_options);
         double tolerance = curve.dof.kind == checked::ChannelKind::rotation ? options.track.rotation_tolerance

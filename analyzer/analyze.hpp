@@ -101,6 +101,10 @@ struct Analysis {
     std::vector<double> cutoffs;  // Hz, per analysed DOF, in the tracks' order: the low-pass cutoff used
 };
 
+// The low-pass options a DOF's curve is filtered with: options.lowpass, its
+// cutoff chosen from the curve when options.cutoff.per_dof (cutoff.hpp).
+LowpassOptions lowpass_for(std::span<const double> curve, double rate, const AnalyzeOptions& options);
+
 // Analyses `dofs` of `motion` (all of them when empty). Contract: the clip
 // has at least 2 frames and a positive rate; dofs come from all_dofs or
 // select_dofs of this skeleton. Deterministic: the same input gives the same

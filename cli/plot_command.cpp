@@ -170,7 +170,11 @@ int run_plot(PlotCommandOptions o) {
 
     const checked::Script& analysis = *input->script;
     const double rate = script ? (in.compile.rate > 0 ? in.compile.rate : analysis.rate) : motion.clip.rate();
-    const analyzer::LowpassOptions lowpass = analyze_defaults().lowpass;
+    const analyzer::AnalyzeOptions analysis_options = analyze_defaults();
+    const std::string filter =
+        analysis_options.cutoff.per_dof
+            ? fmt::format("low-pass per DOF, {:g} to {:g} Hz", analysis_options.cutoff.min_hz, analysis_options.cutoff.max_hz)
+            : fmt::format("low-pass {:g} Hz", analysis_options.lowpass.cutoff_hz);
     figures::TrackPlot plot;
     const std::string name = fs::path(o.input).filename().string();
     std::string summary;
@@ -184,13 +188,12 @@ int run_plot(PlotCommandOptions o) {
                               analysis.actions.front().name, method, motion.clip.frames,
                               motion.clip.frames == 1 ? "" : "s", rate, seconds_text(seconds));
     } else {
-        plot.title = fmt::format("{}: {} frames at {:.6g} fps, analysed as hal analyze does (low-pass {:g} Hz)", name,
-                                 motion.clip.frames, rate, lowpass.cutoff_hz);
-        plot.curve_label = fmt::format("filtered curve (low-pass {:g} Hz)", lowpass.cutoff_hz);
+        plot.title = fmt::format("{}: {} frames at {:.6g} fps, analysed as hal analyze does ({})", name,
+                                 motion.clip.frames, rate, filter);
+        plot.curve_label = fmt::format("filtered curve ({})", filter);
         plot.raw_label = "raw capture";
-        summary = fmt::format("input    {}: {} frames at {:.6g} fps ({} s), analysed as hal analyze does "
-                              "(low-pass {:g} Hz)\n",
-                              o.input, motion.clip.frames, rate, seconds_text(seconds), lowpass.cutoff_hz);
+        summary = fmt::format("input    {}: {} frames at {:.6g} fps ({} s), analysed as hal analyze does ({})\n",
+                              o.input, motion.clip.frames, rate, seconds_text(seconds), filter);
     }
     std::vector<analyzer::Curve> curves = analyzer::curves_of(motion, *dofs);
     for (std::size_t i = 0; i < dofs->size(); ++i) {
@@ -203,7 +206,9 @@ int run_plot(PlotCommandOptions o) {
             panel.curve = column(motion.clip, dof.column);  // as compiled
         } else {
             panel.raw = std::move(curves[i].values);  // unwrapped, as the analyzer reads it
+            const analyzer::LowpassOptions lowpass = analyzer::lowpass_for(panel.raw, rate, analysis_options);
             panel.curve = analyzer::lowpass(panel.raw, rate, lowpass);
+            panel.name += fmt::format(" ({:g} Hz)", lowpass.cutoff_hz);
         }
         if (const checked::Track* t = track_of(analysis, motion.skeleton, dof)) {
             panel.track = *t;

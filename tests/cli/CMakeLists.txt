@@ -746,14 +746,14 @@ hal_cli_test(plot_script_hold_constant_rest ARGS plot ${plot_hold} --track LeftK
 # swing.bvh's knee is 40 sin(4πt) + 20 over 120 frames: G R Y B twice, an eighth of a second each (15 frames),
 # between 60 and -20; the last atom ends at the last frame (119/120 s)
 hal_cli_test(plot_capture ARGS plot ${swing} --track LeftKnee.Xrotation -o knee.png STATUS 0 STDERR "^$"
-  STDOUT "^input    [^\n]*swing\\.bvh: 120 frames at 120 fps \\(0\\.991667 s\\), analysed as hal analyze does \\(low-pass 4 Hz\\)\ntrack    LeftKnee\\.Xrotation: 8 atoms, G R Y B G R Y B; borders 0 0\\.125 0\\.25 0\\.375 0\\.5 0\\.625 0\\.75 0\\.875 0\\.991667 s; values 20 60 20 -20 20 60(\\.00[0-9])? (19\\.99[0-9]|20) -(19\\.99[0-9]|20) 15\\.[0-9]+\nfigure   knee\\.png\n$"
+  STDOUT "^input    [^\n]*swing\\.bvh: 120 frames at 120 fps \\(0\\.991667 s\\), analysed as hal analyze does \\(low-pass per DOF, 4 to 7 Hz\\)\ntrack    LeftKnee\\.Xrotation \\(7 Hz\\): 8 atoms, G R Y B G R Y B; borders 0 0\\.125 0\\.25 0\\.375 0\\.5 0\\.625 0\\.75 0\\.875 0\\.991667 s; values 20 60 20 -20 20 60(\\.00[0-9])? (19\\.99[0-9]|20) -(19\\.99[0-9]|20) 15\\.[0-9]+\nfigure   knee\\.png\n$"
   EXISTS knee.png ABSENT knee.png.hal-tmp)
 # rest.bvh's knee rests, bends to 40, rests, straightens and rests: holds
 hal_cli_test(plot_capture_holds ARGS plot ${rest} --track LeftKnee.Xrotation -o rest.svg STATUS 0
-  STDOUT "\ntrack    LeftKnee\\.Xrotation: 7 atoms, H B G H R Y H; borders 0 0\\.525 1 1\\.475 2\\.525 3 3\\.475 4 s; values "
+  STDOUT "\ntrack    LeftKnee\\.Xrotation \\(7 Hz\\): 7 atoms, H B G H R Y H; borders 0 0\\.525 1 1\\.475 2\\.525 3 3\\.475 4 s; values "
   EXISTS rest.svg)
 hal_cli_test(plot_capture_amc ARGS plot ${captures}/amc/step.amc --track ltibia.rx --track root.tx -o step.svg STATUS 0
-  STDOUT "^input    [^\n]*step\\.amc: 100 frames at 120 fps \\(0\\.825 s\\)[^\n]*\ntrack    ltibia\\.rx: 4 atoms, B G R Y; borders [^\n]*\ntrack    root\\.tx: constant 0\nfigure   step\\.svg\n$"
+  STDOUT "^input    [^\n]*step\\.amc: 100 frames at 120 fps \\(0\\.825 s\\)[^\n]*\ntrack    ltibia\\.rx \\(7 Hz\\): 4 atoms, B G R Y; borders [^\n]*\ntrack    root\\.tx \\(7 Hz\\): constant 0\nfigure   step\\.svg\n$"
   EXISTS step.svg)
 hal_cli_test(plot_bad_track ARGS plot ${swing} --track LeftKnee.Xrotation --track Hipz -o knee.svg STATUS 2 STDOUT "^$"
   STDERR "^hal: error: --track: unknown joint 'Hipz' \\(did you mean 'Hips'\\?\\)\n$" ABSENT knee.svg)
