@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct DiffOptions {
     std::string a, b, format = "text", dofs, action, method = "smooth", ends = "free-translations", asf;
-    std::optional<std::size_t> skip;
+    LoadOptions load;  // --skip (the inputs' --asf is `asf`, checked against them first)
     double fail_above = 0;
     bool fail_above_given = false, action_given = false, method_given = false, ends_given = false;
 };
@@ -136,7 +136,7 @@ int run_diff(const DiffOptions& o, Problems& problems, bool& printed) {
     }
     MotionInputOptions load;
     load.load.asf = o.asf;
-    load.load.skip = o.skip;
+    load.load.skip = o.load.skip;
     load.action = o.action;
     load.compile.method = *compiler::method_from_name(o.method);
     load.compile.ends = *compiler::ends_from_name(o.ends);
@@ -224,10 +224,7 @@ void add_diff_command(CLI::App& app, int& status) {
                             ->type_name("DEG");
     sub->add_option("--asf", options->asf, "The skeleton of the .amc inputs (default: the .asf beside each)")
         ->type_name("FILE");
-    sub->add_option("--skip", options->skip,
-                    "Drop the first N frames of every capture (default: 0; CMU's daz-friendly BVHs start with an\n"
-                    "extra frame: --skip 1)")
-        ->type_name("N");
+    add_skip_option(sub, options->load);
     CLI::Option* action = sub->add_option("--action", options->action, "The action of the .hal inputs (default: the first)")
                               ->type_name("NAME");
     CLI::Option* method = sub->add_option("--method", options->method, "Synthesis of the .hal inputs: smooth (default) or paper")

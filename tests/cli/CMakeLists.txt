@@ -702,6 +702,8 @@ hal_cli_test(info_skip_amc ARGS info ${captures}/amc/step.amc --skip 10 STATUS 0
 hal_cli_test(roundtrip_skip ARGS roundtrip ${captures}/swing.bvh --skip 20 STATUS 0 STDOUT "^file +[^\n]*swing\\.bvh \\(100 frames at 120 fps")
 hal_cli_test(analyze_skip_all ARGS analyze ${captures}/swing.bvh --skip 120 -o s.hal STATUS 2 STDOUT "^$"
   STDERR "^hal: error: '[^']*swing\\.bvh' has 120 frames: --skip 120 leaves none\n$" ABSENT s.hal)
+hal_cli_test(diff_skip ARGS diff ${captures}/swing.bvh ${captures}/swing.bvh --skip 10 STATUS 0
+  STDOUT "^a +[^\n]*swing\\.bvh \\(110 frames at 120 fps\\)\nb +[^\n]*swing\\.bvh \\(110 frames at 120 fps\\)\n")
 hal_cli_test(convert_skip ARGS convert ${captures}/swing.bvh --skip 20 -o short.bvh STATUS 0 EXISTS short.bvh)
 hal_cli_test(skip_not_a_number ARGS plot ${captures}/swing.bvh --skip -1 -o p.svg STATUS 2 ABSENT p.svg)
 hal_cli_test(measure_selectivity_figure ARGS measure selectivity ${captures}/swing.bvh ${captures}/swing.bvh --whole
