@@ -3,6 +3,7 @@ add_library(hal_analyzer
   analyze.cpp
   curves.cpp
   cutoff.cpp
+  glitches.cpp
   cyclic_word.cpp
   derivatives.cpp
   dof_selection.cpp

@@ -26,9 +26,13 @@ std::string describe(const AnalyzeOptions& o) {
                             : "";
     std::string cutoff = o.cutoff.per_dof ? fmt::format("per DOF {:g} to {:g} Hz (meta cutoffs)", o.cutoff.min_hz, o.cutoff.max_hz)
                                           : fmt::format("{:g} Hz", o.lowpass.cutoff_hz);
-    return fmt::format("lowpass {} (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
+    std::string glitches = o.glitches.rotation > 0 || o.glitches.translation > 0
+                               ? fmt::format("glitches: one-frame spikes >= {:g} deg or {:g} of height repaired (meta glitches); ",
+                                             o.glitches.rotation, o.glitches.translation)
+                               : "";
+    return fmt::format("{}lowpass {} (rolloff {:g}); artifacts: runs < {}, strokes < {:g} of range, speed bumps < {:g} "
                        "of peak speed{}{}; constant when range <= {:g} deg or {:g} of height; {} decimals",
-                       cutoff, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
+                       glitches, cutoff, o.lowpass.rolloff, artifact, o.segments.min_swing, o.segments.min_speed_swing,
                        bound, holds, o.track.rotation_tolerance, o.track.translation_tolerance, o.track.decimals);
 }
 
@@ -39,6 +43,7 @@ AnalyzeOptions default_analysis() {
     o.holds.speed = default_hold_speed;
     o.fidelity = default_fidelity;
     o.cutoff = default_cutoff_choice;
+    o.glitches = default_glitches;
     return o;
 }
 
@@ -78,7 +83,14 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
 
     SegmentOptions segment_options = options.segments;
     segment_options.min_displacement = std::max(segment_options.min_displacement, min_segment_displacement(options.track.decimals));
-    for (const Curve& curve : curves_of(motion, dofs)) {
+    for (Curve& curve : curves_of(motion, dofs)) {
+        {
+            const bool rotation = curve.dof.kind == checked::ChannelKind::rotation;
+            const double threshold = rotation ? options.glitches.rotation : options.glitches.translation * height;
+            if (threshold > 0)
+                for (const Glitch& g : repair_glitches(curve.values, threshold))
+                    result.glitches.push_back({action.tracks.size(), g});
+        }
         const LowpassOptions lowpass_options = lowpass_for(curve.values, rate, options);
         result.cutoffs.push_back(lowpass_options.cutoff_hz);
         std::vector<double> filtered = lowpass(curve.values, rate, lowpass_options);
@@ -105,6 +117,15 @@ Analysis analyze(const runtime::Motion& motion, std::span<const Dof> dofs, const
         }
         result.counts.samples += curve.values.size();
         ++result.counts.dofs;
+    }
+    if (!result.glitches.empty()) {  // what was repaired (glitches.hpp)
+        std::string glitches;
+        for (const Analysis::DofGlitch& g : result.glitches) {
+            const checked::Track& t = action.tracks[g.track];
+            glitches += fmt::format("{}{}.{} frame {} ({:+.4g})", glitches.empty() ? "" : ", ", t.joint, t.channel,
+                                    g.glitch.frame, g.glitch.size);
+        }
+        script.meta.emplace_back("glitches", glitches);
     }
     if (options.cutoff.per_dof) {  // which cutoff each track was filtered with
         std::string cutoffs;

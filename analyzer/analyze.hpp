@@ -17,6 +17,7 @@
 
 #include "analyzer/curves.hpp"
 #include "analyzer/cutoff.hpp"
+#include "analyzer/glitches.hpp"
 #include "analyzer/lowpass.hpp"
 #include "analyzer/segments.hpp"
 #include "analyzer/track_builder.hpp"
@@ -47,6 +48,14 @@ struct FidelityOptions {
     double max = std::numeric_limits<double>::infinity();   // at any frame the swing rules touch
 };
 
+// One-frame spikes (glitches.hpp), found and repaired before filtering:
+// rotations that jump `rotation` degrees or more into a frame and back out,
+// translations `translation` of the skeleton's height. 0: not looked for.
+struct GlitchOptions {
+    double rotation = 0;
+    double translation = 0;
+};
+
 // The member defaults are the words preset (words_analysis below).
 struct AnalyzeOptions {
     LowpassOptions lowpass;      // cutoff 4 Hz by default (docs/analyzer.md)
@@ -55,6 +64,7 @@ struct AnalyzeOptions {
     HoldOptions holds;           // off by default
     FidelityOptions fidelity;    // none by default
     CutoffChoice cutoff;         // per_dof: each DOF's cutoff from its signal (cutoff.hpp), instead of lowpass.cutoff_hz
+    GlitchOptions glitches;      // off by default
 };
 
 // The bound default_analysis uses (docs/analyzer.md, "Fidelity": measured on
@@ -65,10 +75,16 @@ inline constexpr FidelityOptions default_fidelity{0.25, 2.0};
 // measured on the corpus): from the 4 Hz the words were tuned with up to 7.
 inline constexpr CutoffChoice default_cutoff_choice{true, 4, 7, 0.5};
 
+// The glitch thresholds default_analysis uses (docs/analyzer.md, "Glitches"):
+// 30° into a frame and back out in 1/120 s or more is no joint's movement;
+// 10% of the body's height likewise.
+inline constexpr GlitchOptions default_glitches{30, 0.1};
+
 // The one analysis of every command that writes or measures a script
-// (hal analyze, roundtrip, view, plot, diff): each DOF's cutoff chosen
-// from its signal (default_cutoff_choice), the duration rule, the swing
-// rules within default_fidelity, and holds at default_hold_speed.
+// (hal analyze, roundtrip, view, plot, diff): glitches repaired
+// (default_glitches), each DOF's cutoff chosen from its signal
+// (default_cutoff_choice), the duration rule, the swing rules within
+// default_fidelity, and holds at default_hold_speed.
 AnalyzeOptions default_analysis();
 
 // The paper's coarser words, for the measures that compare words
@@ -99,6 +115,11 @@ struct Analysis {
     checked::Script script;
     AnalysisCounts counts;
     std::vector<double> cutoffs;  // Hz, per analysed DOF, in the tracks' order: the low-pass cutoff used
+    struct DofGlitch {
+        std::size_t track;  // index in the action's tracks
+        Glitch glitch;
+    };
+    std::vector<DofGlitch> glitches;  // found and repaired (GlitchOptions), in track then frame order
 };
 
 // The low-pass options a DOF's curve is filtered with: options.lowpass, its

@@ -35,6 +35,14 @@ bool non_negative(double v) { return !std::isnan(v) && v >= 0; }
 void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
     const analyzer::AnalyzeOptions defaults = analyzer::default_analysis();
     analyzer::AnalyzeOptions& a = o.analysis;
+    o.glitch_given =
+        sub->add_option("--glitch", o.glitch,
+                        fmt::format("A sample that jumps this far into one frame and as far back out is a capture glitch,\n"
+                                    "reported (meta glitches) and replaced by its neighbours' mean before filtering\n"
+                                    "(degrees; translations: {:g} of the skeleton's height per {:g} degrees; 0: off) "
+                                    "(default: {:g})",
+                                    defaults.glitches.translation, defaults.glitches.rotation, defaults.glitches.rotation))
+            ->type_name("DEG");
     o.cutoff_given =
         sub->add_option("--cutoff", a.lowpass.cutoff_hz,
                         fmt::format("Low-pass cutoff, one for every DOF: frequencies kept entirely (default: each DOF's "
@@ -74,8 +82,8 @@ void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
                       ->type_name("DEG");
     sub->add_flag("--words", o.words,
                   "The paper's coarser words, as the measures use them: one cutoff (4 Hz), every movement the\n"
-                  "two rules call noise removed whatever it costs, and no holds (unless --max-mean-error,\n"
-                  "--max-error or --hold-speed is given too)");
+                  "two rules call noise removed whatever it costs, no holds and no glitch repair (unless\n"
+                  "--max-mean-error, --max-error, --hold-speed or --glitch is given too)");
     o.hold_given =
         sub->add_option("--hold-speed", a.holds.speed,
                         fmt::format("A DOF slower than this for at least --min-atom is at rest: a hold, H (notation 2).\n"
@@ -94,10 +102,16 @@ void add_analysis_options(CLI::App* sub, AnalysisOptions& o) {
 
 std::string finish_analysis_options(AnalysisOptions& o) {
     analyzer::AnalyzeOptions& a = o.analysis;
+    if (!non_negative(o.glitch)) return "--glitch must be 0 or more";
+    if (o.glitch_given->count()) {
+        const analyzer::GlitchOptions d = analyzer::default_glitches;
+        a.glitches = {o.glitch, o.glitch * d.translation / d.rotation};
+    }
     if (o.cutoff_given->count()) a.cutoff.per_dof = false;
     if (o.words) {
         const analyzer::AnalyzeOptions words = analyzer::words_analysis();
         a.cutoff = words.cutoff;
+        if (!o.glitch_given->count()) a.glitches = words.glitches;
         if (!o.mean_given->count()) a.fidelity.mean = words.fidelity.mean;
         if (!o.max_given->count()) a.fidelity.max = words.fidelity.max;
         if (!o.hold_given->count()) a.holds.speed = words.holds.speed;

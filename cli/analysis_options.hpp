@@ -17,15 +17,16 @@ struct AnalysisOptions {
     std::string min_atom;  // DURATION; analysis.segments' when not given
     bool words = false;
     // set by add_analysis_options: whether the bound and the holds were given
-    CLI::Option *cutoff_given = nullptr, *mean_given = nullptr, *max_given = nullptr, *hold_given = nullptr;
+    double glitch = analyzer::default_glitches.rotation;  // --glitch DEG
+    CLI::Option *glitch_given = nullptr, *cutoff_given = nullptr, *mean_given = nullptr, *max_given = nullptr, *hold_given = nullptr;
 };
 
-// Adds --cutoff, --rolloff, --min-atom, --min-swing, --min-speed-swing,
+// Adds --glitch, --cutoff, --rolloff, --min-atom, --min-swing, --min-speed-swing,
 // --max-mean-error, --max-error, --words, --hold-speed, --constant-below and
 // --decimals to `sub`, bound to `options` (which must outlive it).
 void add_analysis_options(CLI::App* sub, AnalysisOptions& options);
 
-// After parsing: applies --cutoff (one cutoff for every DOF instead of
+// After parsing: applies --glitch, --cutoff (one cutoff for every DOF instead of
 // each DOF's own), --words (the bound, the holds and the per-DOF cutoffs
 // off, unless given) and --min-atom, and checks every value. Returns the problem ("--cutoff
 // must be above 0"), or an empty string when the options are usable.

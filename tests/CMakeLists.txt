@@ -60,6 +60,7 @@ add_executable(hal_unit_tests
   unit/segments_test.cpp
   unit/fidelity_test.cpp
   unit/cutoff_test.cpp
+  unit/glitches_test.cpp
   unit/selectivity_test.cpp
   unit/skeleton_check_test.cpp
   unit/smooth_synthesis_test.cpp

@@ -247,6 +247,8 @@ hal_cli_test(roundtrip_words_json ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/cap
   STATUS 0 STDOUT "\"max_mean_error\":null,\"max_error\":null,\"hold_speed\":0,")
 hal_cli_test(roundtrip_words_with_holds ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --words --hold-speed 1
   --max-error 4 STATUS 0 STDOUT "\nanalysis +cutoff 4 Hz, min swing 0.05, min speed swing 0.6 within mean inf, max 4 deg, holds below 1 deg/s\n")
+hal_cli_test(analyze_bad_glitch ARGS analyze ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --glitch -3 STATUS 2
+  STDERR "^hal: error: --glitch must be 0 or more\n$")
 hal_cli_test(roundtrip_bad_max_error ARGS roundtrip ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --max-error -1 STATUS 2
   STDERR "^hal: error: --max-error must be 0 or more\n$")
 hal_cli_test(analyze_bad_max_mean_error ARGS analyze ${CMAKE_CURRENT_SOURCE_DIR}/captures/swing.bvh --max-mean-error nan STATUS 2

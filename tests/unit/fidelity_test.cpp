@@ -118,8 +118,9 @@ TEST(Fidelity, BoundHoldsOnEveryCorpusClip) {
     std::sort(clips.begin(), clips.end());
     ASSERT_EQ(clips.size(), 131u);
     AnalyzeOptions with_bound = default_analysis(), paper = paper_segmentation();
-    with_bound.holds.speed = 0;  // the bound alone: no holds, the paper's one cutoff
+    with_bound.holds.speed = 0;  // the bound alone: no holds, the paper's one cutoff, no glitch repair
     with_bound.cutoff.per_dof = false;
+    with_bound.glitches = {};
     std::size_t dofs = 0, checked_dofs = 0;
     double worst_excess = -INFINITY;
     for (const fs::path& path : clips) {
