@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <optional>
 
@@ -466,8 +465,8 @@ bool same_run(const Run& r, const Candidate& c) { return r.kind == c.kind && r.b
 // neighbours (the only ones whose reconstruction it can change); lazily, a
 // candidate's cost is measured again only when it comes first. Returns the
 // events with the accepted cancellations.
-Events cancel_within_bound(Events e, std::span<const double> x, const Thresholds& t,
-                           const std::function<bool(const Run&)>& is_candidate) {
+template <class IsCandidate>
+Events cancel_within_bound(Events e, std::span<const double> x, const Thresholds& t, IsCandidate is_candidate) {
     std::optional<std::vector<Segment>> base = finish(e, x, t);
     if (!base || base->empty()) return e;
     std::vector<Segment> segments = std::move(*base);

@@ -135,7 +135,7 @@ int run_roundtrip(RoundtripOptions& o, Problems& problems, bool& printed) {
     analyzer::ScriptOrigin origin;
     origin.action = action_name(o.input);
     origin.source = o.input;
-    origin.skeleton = path_reference(skeleton, fs::path(o.script.empty() ? std::string(".") : o.script).parent_path());
+    origin.skeleton = path_reference(skeleton, fs::path(o.script).parent_path());  // no --script: the current folder
     compiler::RoundTrip r = compiler::round_trip(capture, dofs, o.analysis(), compile, origin);
     std::error_code ec;
     std::uintmax_t bytes = fs::file_size(o.input, ec);
